@@ -1,0 +1,26 @@
+/* SPH3D: fix sph3d/euler -- first-order explicit Euler time integration (§4.2).
+   See docs/fix_sph3d_euler.md. */
+
+#ifndef LMP_FIX_SPH3D_EULER_H
+#define LMP_FIX_SPH3D_EULER_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSPH3DEuler : public Fix {
+ public:
+  FixSPH3DEuler(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void initial_integrate(int) override;
+  void reset_dt() override;
+
+ protected:
+  double dt;
+  class PairSPH3D *pair;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

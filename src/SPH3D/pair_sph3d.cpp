@@ -1,0 +1,489 @@
+/* SPH3D: pair_style sph3d. See docs/pair_sph3d.md for the equations.
+
+   For each pair (a,b) within the support 2.5h, with r_ab = r_a - r_b,
+   u_ab = u_a - u_b and grad_a w_ab = W'(r_ab) r_ab / r_ab:
+
+     Eq. (7)  drho_a/dt += m_b u_ab . grad_a w_ab
+     Eq. (8)  du_a/dt   -= m_b [ (p_a+p_b)/(rho_a rho_b)
+                                 - K nu/(rho_a+rho_b) (u_ab.r_ab)/(r_ab^2+eta^2) ] grad_a w_ab
+
+   The bracket is symmetric in a,b and grad_b w_ba = -grad_a w_ab, so the force
+   m_a du_a/dt is a central pair force applied with Newton's third law: total
+   momentum is conserved to round-off. The pressure p = EOS(rho), Eq. (2), is
+   computed once per particle (owned and ghost) before the pair loop.
+   Boundary (wall, fictitious) particles take part as particle b of fluid a and
+   get drho from their fluid neighbours (Eq. 13); boundary-boundary pairs are
+   excluded from the neighbour lists and never computed. */
+
+#include "pair_sph3d.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "sph3d_kernel.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using SPH3D::KernelM5;
+
+/* ---------------------------------------------------------------------- */
+
+PairSPH3D::PairSPH3D(LAMMPS *lmp) :
+    Pair(lmp), h(0.0), kvisc(0.0), eta(0.1), kvisc_user(0), kind(nullptr), rho0(nullptr),
+    c0(nullptr), gamma(nullptr), nu(nullptr), eos(nullptr), kvisc_nu(nullptr), any_viscosity(0),
+    nmax(0), press(nullptr), inv_rho(nullptr)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  one_coeff = 0;
+  no_virial_fdotr_compute = 1;    // the virial is tallied per pair (ev_tally)
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPH3D::~PairSPH3D()
+{
+  if (copymode) return;
+  memory->destroy(press);
+  memory->destroy(inv_rho);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kvisc_nu);
+    memory->destroy(kind);
+    memory->destroy(rho0);
+    memory->destroy(c0);
+    memory->destroy(gamma);
+    memory->destroy(nu);
+    delete[] eos;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   p and 1/rho of every owned and ghost particle, once per step (Eq. 2)
+------------------------------------------------------------------------- */
+
+void PairSPH3D::particle_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(press);
+    memory->destroy(inv_rho);
+    memory->create(press, nmax, "pair:sph3d:press");
+    memory->create(inv_rho, nmax, "pair:sph3d:inv_rho");
+  }
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    press[i] = eos[type[i]].pressure(rho[i]);
+    inv_rho[i] = 1.0 / rho[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPH3D::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  particle_state();
+
+  const int newton = force->newton_pair;
+  if (any_viscosity) {
+    if (evflag) {
+      if (newton) eval<1, 1, 1>(); else eval<0, 1, 1>();
+    } else {
+      if (newton) eval<1, 0, 1>(); else eval<0, 0, 1>();
+    }
+  } else {
+    if (evflag) {
+      if (newton) eval<1, 1, 0>(); else eval<0, 1, 0>();
+    } else {
+      if (newton) eval<1, 0, 0>(); else eval<0, 0, 0>();
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR, int EVFLAG, int VISC> void PairSPH3D::eval()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = atom->f;
+  const double *const rho = atom->rho;
+  double *const drho = atom->drho;
+  const int *const type = atom->type;
+  const double *const mass = atom->mass;
+  const int nlocal = atom->nlocal;
+
+  const double inv_h = 1.0 / h;
+  const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
+  const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;    // sigma_3/h^4
+  const double eta2 = eta * eta * h * h;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double mi = mass[itype], pi = press[i], iri = inv_rho[i], rhoi = rho[i];
+    const double *const kvnu_i = kvisc_nu[itype];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
+
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cut2) continue;
+
+      const int jtype = type[j];
+      const double r = std::sqrt(rsq);
+      const double rinv = (r > 0.0) ? 1.0 / r : 0.0;
+      // grad_a w_ab = F r_ab, F = W'(r)/r
+      const double F = grad_pref * KernelM5::dw(r * inv_h) * rinv;
+      const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
+      const double mj = mass[jtype];
+
+      double bracket = (pi + press[j]) * iri * inv_rho[j];    // Eq. (8), pressure
+      if (VISC) bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));    // Eq. (8), viscous
+      const double fpair = -mi * mj * bracket * F;
+
+      fxi += fpair * dx;
+      fyi += fpair * dy;
+      fzi += fpair * dz;
+      drhoi += mj * ur * F;    // Eq. (7)
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fpair * dx;
+        f[j][1] -= fpair * dy;
+        f[j][2] -= fpair * dz;
+        drho[j] += mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
+      }
+      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, dx, dy, dz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPH3D::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(kvisc_nu, n + 1, n + 1, "pair:sph3d:kvisc_nu");
+  memory->create(kind, n + 1, "pair:sph3d:kind");
+  memory->create(rho0, n + 1, "pair:sph3d:rho0");
+  memory->create(c0, n + 1, "pair:sph3d:c0");
+  memory->create(gamma, n + 1, "pair:sph3d:gamma");
+  memory->create(nu, n + 1, "pair:sph3d:nu");
+  eos = new SPH3D::EOSMonaghan[n + 1];
+  for (int i = 0; i <= n; i++) {
+    kind[i] = UNSET;
+    rho0[i] = c0[i] = gamma[i] = nu[i] = 0.0;
+    for (int j = 0; j <= n; j++) {
+      // coefficients are per type; Pair::init() checks setflag[i][i] with a
+      // generic message, so every entry is marked and init_style() names the
+      // type that has no pair_coeff instead.
+      setflag[i][j] = 1;
+      kvisc_nu[i][j] = 0.0;
+      cutsq[i][j] = 0.0;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph3d h [kvisc K] [eta E]
+------------------------------------------------------------------------- */
+
+void PairSPH3D::settings(int narg, char **arg)
+{
+  if (narg < 1) error->all(FLERR, "Illegal pair_style sph3d command: expected the smoothing length h");
+  h = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!(h > 0.0)) error->all(FLERR, "pair_style sph3d: smoothing length h must be > 0, got {}", arg[0]);
+
+  kvisc_user = 0;
+  eta = 0.1;
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) error->all(FLERR, "pair_style sph3d: keyword '{}' needs a value", key);
+    if (key == "kvisc") {
+      kvisc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(kvisc > 0.0)) error->all(FLERR, "pair_style sph3d: kvisc must be > 0, got {}", arg[iarg + 1]);
+      kvisc_user = 1;
+    } else if (key == "eta") {
+      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(eta > 0.0)) error->all(FLERR, "pair_style sph3d: eta must be > 0, got {}", arg[iarg + 1]);
+    } else {
+      error->all(FLERR, "pair_style sph3d: unknown keyword '{}'", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J fluid rho0 c0 gamma nu
+   pair_coeff I J wall|fictitious rho0 c0 gamma
+   coefficients are per type: the diagonal types I == J of the ranges are set
+------------------------------------------------------------------------- */
+
+void PairSPH3D::coeff(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR, "pair_coeff sph3d: expected I J kind rho0 c0 gamma [nu], got {} arguments", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const std::string k = arg[2];
+  int kd;
+  if (k == "fluid") kd = FLUID;
+  else if (k == "wall") kd = WALL;
+  else if (k == "fictitious") kd = FICTITIOUS;
+  else
+    error->all(FLERR, "pair_coeff sph3d: unknown particle kind '{}', expected fluid, wall or fictitious", k);
+
+  const int nexpect = (kd == FLUID) ? 7 : 6;
+  if (narg != nexpect)
+    error->all(FLERR, "pair_coeff sph3d: kind {} takes {} arguments ({}), got {}", k, nexpect,
+               (kd == FLUID) ? "I J fluid rho0 c0 gamma nu" : "I J wall|fictitious rho0 c0 gamma", narg);
+
+  const double rho0_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double c0_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double gamma_one = utils::numeric(FLERR, arg[5], false, lmp);
+  const double nu_one = (kd == FLUID) ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
+  if (!(rho0_one > 0.0)) error->all(FLERR, "pair_coeff sph3d: rho0 must be > 0, got {}", arg[3]);
+  if (!(c0_one > 0.0)) error->all(FLERR, "pair_coeff sph3d: c0 must be > 0, got {}", arg[4]);
+  if (!(gamma_one > 0.0)) error->all(FLERR, "pair_coeff sph3d: gamma must be > 0, got {}", arg[5]);
+  if (!(nu_one >= 0.0)) error->all(FLERR, "pair_coeff sph3d: nu must be >= 0, got {}", arg[6]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    if (i < jlo || i > jhi) continue;
+    kind[i] = kd;
+    rho0[i] = rho0_one;
+    c0[i] = c0_one;
+    gamma[i] = gamma_one;
+    nu[i] = nu_one;
+    eos[i].set(rho0_one, c0_one, gamma_one);
+    count++;
+  }
+  if (count == 0)
+    error->all(FLERR,
+               "pair_coeff sph3d: coefficients are per type, give the same type twice "
+               "(I I or * *), got {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPH3D::init_style()
+{
+  if (domain->dimension != 3)
+    error->all(FLERR, "pair_style sph3d requires a 3d simulation (dimension 3), this one is {}d",
+               domain->dimension);
+  if (!atom->rho_flag || !atom->rho || !atom->drho)
+    error->all(FLERR, "pair_style sph3d requires per-particle density and its rate: use atom_style sph3d");
+  if (atom->rmass_flag)
+    error->all(FLERR, "pair_style sph3d uses per-type masses; this atom style has per-atom masses");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "pair_style sph3d needs the velocities of ghost particles: add 'comm_modify vel yes'");
+
+  const int ntypes = atom->ntypes;
+  int nfluid = 0;
+  for (int i = 1; i <= ntypes; i++) {
+    if (kind[i] == UNSET)
+      error->all(FLERR, "pair_style sph3d: type {} has no pair_coeff (each type needs one: "
+                 "fluid, wall or fictitious)", i);
+    if (!atom->mass_setflag[i] || !(atom->mass[i] > 0.0))
+      error->all(FLERR, "pair_style sph3d: type {} has no positive mass (use the mass command)", i);
+    if (kind[i] == FLUID) nfluid++;
+  }
+  if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
+
+  if (!kvisc_user) kvisc = 4.0 * (domain->dimension + 2);    // 20 in 3-D (the paper's 16 is 2-D)
+
+  // a cutoff that reaches a particle's own periodic image means h is out of
+  // scale with the box (often a unit mistake)
+  const double reach = KernelM5::support * h + neighbor->skin;
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int *periodic = domain->periodicity;
+  for (int d = 0; d < 3; d++)
+    if (periodic[d] && reach >= prd[d])
+      error->all(FLERR,
+                 "pair_style sph3d: cutoff 2.5h + skin = {:.6g} is not smaller than the periodic box "
+                 "length {:.6g} in {}: reduce h or the skin, or enlarge the box",
+                 reach, prd[d], "xyz"[d]);
+
+  ensure_boundary_exclusions();
+  fill_unset_density();
+
+  any_viscosity = 0;
+  for (int i = 1; i <= ntypes; i++)
+    if (kind[i] == FLUID && nu[i] > 0.0) any_viscosity = 1;
+
+  neighbor->request(this, instance_me);
+}
+
+/* ----------------------------------------------------------------------
+   boundary-boundary pairs are never needed: keep them out of the lists
+------------------------------------------------------------------------- */
+
+void PairSPH3D::ensure_boundary_exclusions()
+{
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) {
+    if (kind[i] == FLUID) continue;
+    for (int j = i; j <= ntypes; j++) {
+      if (kind[j] == FLUID) continue;
+      int present = 0;
+      for (int m = 0; m < neighbor->nex_type; m++)
+        if ((neighbor->ex1_type[m] == i && neighbor->ex2_type[m] == j) ||
+            (neighbor->ex1_type[m] == j && neighbor->ex2_type[m] == i))
+          present = 1;
+      if (!present) neighbor->modify_params(fmt::format("exclude type {} {}", i, j));
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   rho = 0 is "not set" (atom_style sph3d creates particles so): use rho0
+------------------------------------------------------------------------- */
+
+void PairSPH3D::fill_unset_density()
+{
+  double *rho = atom->rho;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  bigint nset = 0, nbad = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (rho[i] == 0.0) {
+      rho[i] = rho0[type[i]];
+      nset++;
+    } else if (!(rho[i] > 0.0) || !std::isfinite(rho[i])) {
+      nbad++;
+    }
+  }
+  bigint all[2], mine[2] = {nset, nbad};
+  MPI_Allreduce(mine, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all[1])
+    error->all(FLERR, "pair_style sph3d: {} particles have a negative or non-finite density", all[1]);
+  if (all[0] && comm->me == 0)
+    utils::logmesg(lmp, "pair sph3d: set rho = rho0 of its type on {} particles created without a density\n",
+                   all[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPH3D::init_one(int i, int j)
+{
+  // nu of a pair: the mean of two fluids; the fluid's own with a boundary particle
+  double nu_ij = 0.0;
+  if (kind[i] == FLUID && kind[j] == FLUID) nu_ij = 0.5 * (nu[i] + nu[j]);
+  else if (kind[i] == FLUID) nu_ij = nu[i];
+  else if (kind[j] == FLUID) nu_ij = nu[j];
+  kvisc_nu[i][j] = kvisc_nu[j][i] = kvisc * nu_ij;
+  return KernelM5::support * h;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPH3D::write_restart_settings(FILE *fp)
+{
+  fwrite(&h, sizeof(double), 1, fp);
+  fwrite(&kvisc, sizeof(double), 1, fp);
+  fwrite(&eta, sizeof(double), 1, fp);
+  fwrite(&kvisc_user, sizeof(int), 1, fp);
+}
+
+void PairSPH3D::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &h, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &kvisc, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &eta, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &kvisc_user, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&kvisc_user, 1, MPI_INT, 0, world);
+}
+
+void PairSPH3D::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&kind[i], sizeof(int), 1, fp);
+    fwrite(&rho0[i], sizeof(double), 1, fp);
+    fwrite(&c0[i], sizeof(double), 1, fp);
+    fwrite(&gamma[i], sizeof(double), 1, fp);
+    fwrite(&nu[i], sizeof(double), 1, fp);
+  }
+}
+
+void PairSPH3D::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &kind[i], sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &rho0[i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &c0[i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &gamma[i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &nu[i], sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&kind[i], 1, MPI_INT, 0, world);
+    MPI_Bcast(&rho0[i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&c0[i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&gamma[i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&nu[i], 1, MPI_DOUBLE, 0, world);
+    if (kind[i] != UNSET) eos[i].set(rho0[i], c0[i], gamma[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPH3D::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "h") == 0) return (void *) &h;
+  if (strcmp(str, "kvisc") == 0) return (void *) &kvisc;
+  dim = 1;
+  if (strcmp(str, "kind") == 0) return (void *) kind;
+  if (strcmp(str, "rho0") == 0) return (void *) rho0;
+  if (strcmp(str, "c0") == 0) return (void *) c0;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  if (strcmp(str, "nu") == 0) return (void *) nu;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPH3D::memory_usage()
+{
+  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+}

@@ -1,0 +1,58 @@
+/* SPH3D: pair_style sph3d -- weakly compressible SPH with the M5 kernel,
+   the Monaghan EOS (Eq. 2), continuity (Eq. 7) and momentum (Eq. 8), and
+   wall/fictitious boundary particles (§4.5). See docs/pair_sph3d.md. */
+
+#ifndef LMP_PAIR_SPH3D_H
+#define LMP_PAIR_SPH3D_H
+
+#include "pair.h"
+#include "sph3d_eos.h"
+
+namespace LAMMPS_NS {
+
+class PairSPH3D : public Pair {
+ public:
+  enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
+
+  PairSPH3D(class LAMMPS *);
+  ~PairSPH3D() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // per-type kind, readable by the fixes of the package
+  int is_fluid(int itype) const { return kind[itype] == FLUID; }
+
+ protected:
+  double h;          // smoothing length
+  double kvisc;      // K of the viscous term of Eq. (8)
+  double eta;        // eta/h, regularisation of r^2 in the viscous term
+  int kvisc_user;    // 1 if K was given (else 4(d+2) at init)
+
+  int *kind;                       // per type: Kind
+  double *rho0, *c0, *gamma, *nu;  // per type coefficients
+  SPH3D::EOSMonaghan *eos;         // per type EOS
+  double **kvisc_nu;               // per type pair: K nu_ij
+  int any_viscosity;
+
+  int nmax;
+  double *press, *inv_rho;    // per particle (owned + ghost): p and 1/rho
+
+  void allocate();
+  void particle_state();
+  void ensure_boundary_exclusions();
+  void fill_unset_density();
+  template <int NEWTON_PAIR, int EVFLAG, int VISC> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

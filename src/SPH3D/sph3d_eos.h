@@ -1,0 +1,40 @@
+/* SPH3D: the Monaghan equation of state, Eq. (2) of the paper,
+     p = B [ (rho/rho0)^gamma - 1 ],   B = rho0 c0^2 / gamma. */
+
+#ifndef SPH3D_EOS_H
+#define SPH3D_EOS_H
+
+#include <cmath>
+
+namespace SPH3D {
+
+struct EOSMonaghan {
+  double rho0 = 0.0, B = 0.0, gamma = 0.0, inv_rho0 = 0.0;
+  int igamma = 0;    // gamma when it is a small integer (7 for water): a product, not pow()
+
+  void set(double rho0_, double c0, double gamma_)
+  {
+    rho0 = rho0_;
+    gamma = gamma_;
+    inv_rho0 = 1.0 / rho0_;
+    B = rho0_ * c0 * c0 / gamma_;
+    igamma = (gamma_ == std::floor(gamma_) && gamma_ >= 1.0 && gamma_ <= 16.0) ? (int) gamma_ : 0;
+  }
+
+  inline double pressure(double rho) const    // Eq. (2)
+  {
+    const double s = rho * inv_rho0;
+    double sg;
+    if (igamma) {
+      sg = s;
+      for (int k = 1; k < igamma; ++k) sg *= s;
+    } else {
+      sg = std::pow(s, gamma);
+    }
+    return B * (sg - 1.0);
+  }
+};
+
+}    // namespace SPH3D
+
+#endif
