@@ -17,13 +17,13 @@ AtomVecSPH3D::AtomVecSPH3D(LAMMPS *lmp) : AtomVec(lmp), rho(nullptr), drho(nullp
   forceclearflag = 1;    // drho is zeroed with the forces every step
   atom->rho_flag = 1;
 
-  // rho travels with every forward communication (ghosts need it for the EOS),
-  // drho is summed back from ghosts with newton on, like the forces.
+  // rho travels with every forward communication (ghosts need it for the EOS);
+  // pair sph3d sums drho back from ghosts itself (it may do so before the forces).
   fields_grow = (char *) "rho drho";
   fields_copy = (char *) "rho drho";
   fields_comm = (char *) "rho";
   fields_comm_vel = (char *) "rho";
-  fields_reverse = (char *) "drho";
+  fields_reverse = (char *) "";
   fields_border = (char *) "rho";
   fields_border_vel = (char *) "rho";
   fields_exchange = (char *) "rho";

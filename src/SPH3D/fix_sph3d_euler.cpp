@@ -1,16 +1,20 @@
 /* SPH3D: fix sph3d/euler. The paper integrates with "the classical first order
-   Euler explicit scheme" (§4.2). Each step n -> n+1, with f^n and (drho/dt)^n
-   from the force computation that ended step n-1 (or from setup):
+   Euler explicit scheme" (§4.2). Each step n -> n+1, with f^n from the force
+   computation of the step before (or from setup):
 
-     fluid particles:     u^{n+1}   = u^n + dt f^n / m           (Eq. 8)
-                          r^{n+1}   = r^n + dt u^{n+1}           (Eq. 3)
-                          rho^{n+1} = rho^n + dt (drho/dt)^n     (Eq. 7)
-     boundary particles:  rho^{n+1} = rho^n + dt (drho/dt)^n     (Eq. 13)
+   initial_integrate, fluid particles:
+       u^{n+1}   = u^n + dt f^n / m                          (Eq. 8)
+       r^{n+1}   = r^n + dt u^{n+1}                          (Eq. 3)
+   pre_force, after communication / neighbour lists, all particles of the group:
+       rho^{n+1} = rho^n + dt (drho/dt)(r^{n+1}, u^{n+1})    (Eqs. 7 and 13)
+   then pair sph3d computes f^{n+1} from rho^{n+1}, r^{n+1}, u^{n+1}.
 
-   Positions use the updated velocity (the semi-implicit, symplectic form of
-   first-order Euler). Boundary particles keep the position and velocity that
-   the deck gives them (at rest, or driven by a fix such as fix move). */
-
+   Each update uses the newest values of the others (a semi-implicit,
+   symplectic first-order Euler). Taking drho/dt from the old velocities
+   instead (plain forward Euler on the pair rho-u) amplifies every acoustic
+   mode by sqrt(1 + (omega dt)^2) per step: a tank at rest blew up within
+   0.1 s when run so. Boundary particles keep the position and velocity the
+   deck gives them (at rest, or driven by e.g. fix move). */
 #include "fix_sph3d_euler.h"
 
 #include "atom.h"
@@ -37,7 +41,7 @@ FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
 
 int FixSPH3DEuler::setmask()
 {
-  return INITIAL_INTEGRATE;
+  return INITIAL_INTEGRATE | PRE_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -48,6 +52,30 @@ void FixSPH3DEuler::init()
   if (!pair) error->all(FLERR, "fix sph3d/euler requires pair_style sph3d");
   if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
   dt = update->dt;
+  pair->external_continuity = 1;    // Eq. (7) is evaluated here, before the forces
+}
+
+/* ----------------------------------------------------------------------
+   drho/dt of the initial state, for output; rho is not changed at setup
+------------------------------------------------------------------------- */
+
+void FixSPH3DEuler::setup_pre_force(int /*vflag*/)
+{
+  pair->continuity();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPH3DEuler::pre_force(int /*vflag*/)
+{
+  pair->continuity();
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) rho[i] += dt * drho[i];
+  pair->forward_density();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -62,17 +90,13 @@ void FixSPH3DEuler::reset_dt()
 void FixSPH3DEuler::initial_integrate(int /*vflag*/)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
-  double *rho = atom->rho;
-  const double *drho = atom->drho;
   const double *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dtl = dt;
 
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    rho[i] += dtl * drho[i];
-    if (!pair->is_fluid(type[i])) continue;
+    if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
     const double dtm = dtl / mass[type[i]];
     v[i][0] += dtm * f[i][0];
     v[i][1] += dtm * f[i][1];

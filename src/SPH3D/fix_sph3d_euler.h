@@ -13,7 +13,9 @@ class FixSPH3DEuler : public Fix {
   FixSPH3DEuler(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup_pre_force(int) override;
   void initial_integrate(int) override;
+  void pre_force(int) override;
   void reset_dt() override;
 
  protected:

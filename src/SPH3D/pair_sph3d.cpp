@@ -11,6 +11,12 @@
    m_a du_a/dt is a central pair force applied with Newton's third law: total
    momentum is conserved to round-off. The pressure p = EOS(rho), Eq. (2), is
    computed once per particle (owned and ghost) before the pair loop.
+
+   With fix sph3d/euler, Eq. (7) is evaluated by continuity(), which the fix
+   calls before the forces (pre_force), so that the density of step n+1 comes
+   from the velocities of step n+1 and the pressure force of step n+1 from that
+   density (the stable, symplectic ordering; see fix_sph3d_euler.cpp). Without
+   it, compute() evaluates Eq. (7) in the same loop as Eq. (8).
    Boundary (wall, fictitious) particles take part as particle b of fluid a and
    get drho from their fluid neighbours (Eq. 13); boundary-boundary pairs are
    excluded from the neighbour lists and never computed. */
@@ -37,14 +43,18 @@ using SPH3D::KernelM5;
 /* ---------------------------------------------------------------------- */
 
 PairSPH3D::PairSPH3D(LAMMPS *lmp) :
-    Pair(lmp), h(0.0), kvisc(0.0), eta(0.1), kvisc_user(0), kind(nullptr), rho0(nullptr),
-    c0(nullptr), gamma(nullptr), nu(nullptr), eos(nullptr), kvisc_nu(nullptr), any_viscosity(0),
+    Pair(lmp), h(0.0), kvisc(0.0), eta(0.1), kvisc_user(0), viscosity_form(VISC_MONAGHAN), kind(nullptr), rho0(nullptr),
+    c0(nullptr), gamma(nullptr), nu(nullptr), eos(nullptr), kvisc_nu(nullptr), nu_pair(nullptr),
+    any_viscosity(0),
     nmax(0), press(nullptr), inv_rho(nullptr)
 {
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
   no_virial_fdotr_compute = 1;    // the virial is tallied per pair (ev_tally)
+  comm_forward = 1;               // rho
+  comm_reverse = 1;               // drho
+  external_continuity = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -58,6 +68,7 @@ PairSPH3D::~PairSPH3D()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(kvisc_nu);
+    memory->destroy(nu_pair);
     memory->destroy(kind);
     memory->destroy(rho0);
     memory->destroy(c0);
@@ -97,24 +108,120 @@ void PairSPH3D::compute(int eflag, int vflag)
   particle_state();
 
   const int newton = force->newton_pair;
-  if (any_viscosity) {
-    if (evflag) {
-      if (newton) eval<1, 1, 1>(); else eval<0, 1, 1>();
+  const int visc = any_viscosity ? viscosity_form : VISC_NONE;
+  if (visc == VISC_MONAGHAN) dispatch<VISC_MONAGHAN>(newton, evflag);
+  else if (visc == VISC_MORRIS) dispatch<VISC_MORRIS>(newton, evflag);
+  else dispatch<VISC_NONE>(newton, evflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int VISC> void PairSPH3D::dispatch(int newton, int ev)
+{
+  if (external_continuity) {
+    if (ev) {
+      if (newton) eval<1, 1, VISC, 0>(); else eval<0, 1, VISC, 0>();
     } else {
-      if (newton) eval<1, 0, 1>(); else eval<0, 0, 1>();
+      if (newton) eval<1, 0, VISC, 0>(); else eval<0, 0, VISC, 0>();
     }
   } else {
-    if (evflag) {
-      if (newton) eval<1, 1, 0>(); else eval<0, 1, 0>();
+    if (ev) {
+      if (newton) eval<1, 1, VISC, 1>(); else eval<0, 1, VISC, 1>();
     } else {
-      if (newton) eval<1, 0, 0>(); else eval<0, 0, 0>();
+      if (newton) eval<1, 0, VISC, 1>(); else eval<0, 0, VISC, 1>();
     }
+    if (newton) comm->reverse_comm_pair(this);    // drho of ghosts back to owners
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Eq. (7) alone: drho/dt of owned particles from the current x and v
+   (drho was zeroed with the forces). Called by fix sph3d/euler.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::continuity()
+{
+  if (force->newton_pair) continuity_eval<1>();
+  else continuity_eval<0>();
+  if (force->newton_pair) comm->reverse_comm_pair(this);
+}
+
+template <int NEWTON_PAIR> void PairSPH3D::continuity_eval()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const drho = atom->drho;
+  const int *const type = atom->type;
+  const double *const mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const double inv_h = 1.0 / h;
+  const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
+  const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double mi = mass[type[i]];
+    double drhoi = 0.0;
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cut2) continue;
+      const double r = std::sqrt(rsq);
+      const double rinv = (r > 0.0) ? 1.0 / r : 0.0;
+      const double F = grad_pref * KernelM5::dw(r * inv_h) * rinv;
+      const double urF = ((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * F;
+      drhoi += mass[type[j]] * urF;                              // Eq. (7)
+      if (NEWTON_PAIR || j < nlocal) drho[j] += mi * urF;    // Eq. (7) / Eq. (13)
+    }
+    drho[i] += drhoi;
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int EVFLAG, int VISC> void PairSPH3D::eval()
+void PairSPH3D::forward_density()
+{
+  comm->forward_comm_pair(this);
+}
+
+int PairSPH3D::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  const double *rho = atom->rho;
+  for (int i = 0; i < n; i++) buf[i] = rho[list_[i]];
+  return n;
+}
+
+void PairSPH3D::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = atom->rho;
+  for (int i = 0; i < n; i++) rho[first + i] = buf[i];
+}
+
+int PairSPH3D::pack_reverse_comm(int n, int first, double *buf)
+{
+  const double *drho = atom->drho;
+  for (int i = 0; i < n; i++) buf[i] = drho[first + i];
+  return n;
+}
+
+void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  double *drho = atom->drho;
+  for (int i = 0; i < n; i++) drho[list_[i]] += buf[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -142,6 +249,7 @@ template <int NEWTON_PAIR, int EVFLAG, int VISC> void PairSPH3D::eval()
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double mi = mass[itype], pi = press[i], iri = inv_rho[i], rhoi = rho[i];
     const double *const kvnu_i = kvisc_nu[itype];
+    const double *const nu_i = nu_pair[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
     const int *const jlist = firstneigh[i];
@@ -161,25 +269,37 @@ template <int NEWTON_PAIR, int EVFLAG, int VISC> void PairSPH3D::eval()
       const double mj = mass[jtype];
 
       double bracket = (pi + press[j]) * iri * inv_rho[j];    // Eq. (8), pressure
-      if (VISC) bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));    // Eq. (8), viscous
+      if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
+        bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));
       const double fpair = -mi * mj * bracket * F;
-
-      fxi += fpair * dx;
-      fyi += fpair * dy;
-      fzi += fpair * dz;
-      drhoi += mj * ur * F;    // Eq. (7)
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fpair * dx;
-        f[j][1] -= fpair * dy;
-        f[j][2] -= fpair * dz;
-        drho[j] += mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
+      double fx = fpair * dx, fy = fpair * dy, fz = fpair * dz;
+      if (VISC == VISC_MORRIS) {
+        // Morris, Fox, Zhu (1997): m_b nu (rho_a+rho_b)/(rho_a rho_b) F r^2/(r^2+eta^2) u_ab
+        const double fv = mi * mj * nu_i[jtype] * (rhoi + rho[j]) * iri * inv_rho[j] * F * rsq / (rsq + eta2);
+        fx += fv * (vxi - v[j][0]);
+        fy += fv * (vyi - v[j][1]);
+        fz += fv * (vzi - v[j][2]);
       }
-      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, dx, dy, dz);
+
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      if (CONT) drhoi += mj * ur * F;    // Eq. (7)
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        if (CONT) drho[j] += mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
+      }
+      if (EVFLAG) {
+        if (VISC == VISC_MORRIS) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+        else ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, dx, dy, dz);
+      }
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
-    drho[i] += drhoi;
+    if (CONT) drho[i] += drhoi;
   }
 }
 
@@ -192,6 +312,7 @@ void PairSPH3D::allocate()
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(kvisc_nu, n + 1, n + 1, "pair:sph3d:kvisc_nu");
+  memory->create(nu_pair, n + 1, n + 1, "pair:sph3d:nu_pair");
   memory->create(kind, n + 1, "pair:sph3d:kind");
   memory->create(rho0, n + 1, "pair:sph3d:rho0");
   memory->create(c0, n + 1, "pair:sph3d:c0");
@@ -206,14 +327,14 @@ void PairSPH3D::allocate()
       // generic message, so every entry is marked and init_style() names the
       // type that has no pair_coeff instead.
       setflag[i][j] = 1;
-      kvisc_nu[i][j] = 0.0;
+      kvisc_nu[i][j] = nu_pair[i][j] = 0.0;
       cutsq[i][j] = 0.0;
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph3d h [kvisc K] [eta E]
+   pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -224,6 +345,7 @@ void PairSPH3D::settings(int narg, char **arg)
 
   kvisc_user = 0;
   eta = 0.1;
+  viscosity_form = VISC_MONAGHAN;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -232,6 +354,11 @@ void PairSPH3D::settings(int narg, char **arg)
       kvisc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(kvisc > 0.0)) error->all(FLERR, "pair_style sph3d: kvisc must be > 0, got {}", arg[iarg + 1]);
       kvisc_user = 1;
+    } else if (key == "viscosity") {
+      const std::string form = arg[iarg + 1];
+      if (form == "monaghan") viscosity_form = VISC_MONAGHAN;
+      else if (form == "morris") viscosity_form = VISC_MORRIS;
+      else error->all(FLERR, "pair_style sph3d: viscosity must be monaghan or morris, got '{}'", form);
     } else if (key == "eta") {
       eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(eta > 0.0)) error->all(FLERR, "pair_style sph3d: eta must be > 0, got {}", arg[iarg + 1]);
@@ -337,6 +464,7 @@ void PairSPH3D::init_style()
                  "length {:.6g} in {}: reduce h or the skin, or enlarge the box",
                  reach, prd[d], "xyz"[d]);
 
+  external_continuity = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
   ensure_boundary_exclusions();
   fill_unset_density();
 
@@ -405,6 +533,7 @@ double PairSPH3D::init_one(int i, int j)
   else if (kind[i] == FLUID) nu_ij = nu[i];
   else if (kind[j] == FLUID) nu_ij = nu[j];
   kvisc_nu[i][j] = kvisc_nu[j][i] = kvisc * nu_ij;
+  nu_pair[i][j] = nu_pair[j][i] = nu_ij;
   return KernelM5::support * h;
 }
 
@@ -416,6 +545,7 @@ void PairSPH3D::write_restart_settings(FILE *fp)
   fwrite(&kvisc, sizeof(double), 1, fp);
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&kvisc_user, sizeof(int), 1, fp);
+  fwrite(&viscosity_form, sizeof(int), 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
@@ -425,11 +555,13 @@ void PairSPH3D::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &kvisc, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &eta, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &kvisc_user, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &viscosity_form, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc_user, 1, MPI_INT, 0, world);
+  MPI_Bcast(&viscosity_form, 1, MPI_INT, 0, world);
 }
 
 void PairSPH3D::write_restart(FILE *fp)

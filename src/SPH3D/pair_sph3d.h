@@ -13,6 +13,7 @@ namespace LAMMPS_NS {
 class PairSPH3D : public Pair {
  public:
   enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
+  enum Viscosity { VISC_NONE = 0, VISC_MONAGHAN = 1, VISC_MORRIS = 2 };
 
   PairSPH3D(class LAMMPS *);
   ~PairSPH3D() override;
@@ -28,19 +29,29 @@ class PairSPH3D : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // per-type kind, readable by the fixes of the package
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  // for the fixes of the package
   int is_fluid(int itype) const { return kind[itype] == FLUID; }
+  void continuity();          // Eq. (7) alone into atom->drho (owned particles)
+  void forward_density();     // rho of owned particles to their ghosts
+  int external_continuity;    // 1: a fix calls continuity(); compute() skips Eq. (7)
 
  protected:
   double h;          // smoothing length
   double kvisc;      // K of the viscous term of Eq. (8)
   double eta;        // eta/h, regularisation of r^2 in the viscous term
   int kvisc_user;    // 1 if K was given (else 4(d+2) at init)
+  int viscosity_form;    // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
 
   int *kind;                       // per type: Kind
   double *rho0, *c0, *gamma, *nu;  // per type coefficients
   SPH3D::EOSMonaghan *eos;         // per type EOS
   double **kvisc_nu;               // per type pair: K nu_ij
+  double **nu_pair;                // per type pair: nu_ij
   int any_viscosity;
 
   int nmax;
@@ -50,7 +61,9 @@ class PairSPH3D : public Pair {
   void particle_state();
   void ensure_boundary_exclusions();
   void fill_unset_density();
-  template <int NEWTON_PAIR, int EVFLAG, int VISC> void eval();
+  template <int VISC> void dispatch(int newton, int ev);
+  template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void eval();
+  template <int NEWTON_PAIR> void continuity_eval();
 };
 
 }    // namespace LAMMPS_NS
