@@ -1,0 +1,82 @@
+"""Two-, three- and four-particle configurations: forces and density rates of
+pair_style sph3d equal an independent evaluation of Eqs. (2), (7), (8)
+(tests/sph_reference.py) to 1e-12 relative to the largest value: the two only
+differ by summation order and pow() vs products, i.e. by a few ulps."""
+
+import numpy as np
+import pytest
+
+from sph_reference import forces
+
+H = 0.03
+TYPES = {1: ("fluid", 1000.0, 10.0, 7.0, 1.0e-3, 2.7e-5),
+         2: ("fluid", 1100.0, 12.0, 7.0, 4.0e-3, 3.1e-5),
+         3: ("wall", 1000.0, 10.0, 7.0, 0.0, 2.9e-5),
+         4: ("fictitious", 1000.0, 11.0, 3.0, 0.0, 2.5e-5)}
+
+CASES = {
+    "two fluid": [(1, (0.0, 0.0, 0.0), (0.1, -0.2, 0.05), 1003.0),
+                  (2, (0.021, 0.013, -0.008), (-0.3, 0.1, 0.0), 1098.0)],
+    "three with wall": [(1, (0.0, 0.0, 0.0), (0.1, -0.2, 0.05), 1003.0),
+                        (1, (0.017, -0.011, 0.02), (0.0, 0.4, -0.1), 996.0),
+                        (3, (0.01, 0.0, -0.025), (0.0, 0.0, 0.0), 1010.0)],
+    # two boundary particles within the support of each other, moving apart:
+    # their pair must contribute nothing (never computed)
+    "four with wall pair": [(1, (0.0, 0.0, 0.03), (0.2, 0.0, -0.3), 1001.0),
+                            (2, (0.02, 0.01, 0.035), (0.0, 0.1, 0.0), 1099.0),
+                            (3, (0.0, 0.0, 0.0), (0.5, 0.0, 0.0), 1005.0),
+                            (4, (0.012, 0.0, -0.01), (-0.5, 0.0, 0.0), 1002.0)],
+}
+
+
+def run_case(L, parts, form, with_fix, newton):
+    cmds = f"""
+units si
+atom_style sph3d
+atom_modify map array
+newton {newton}
+boundary f f f
+comm_modify vel yes
+region box block -0.2 0.2 -0.2 0.2 -0.2 0.2
+create_box 4 box
+"""
+    for k, (t, x, v, rho) in enumerate(parts, 1):
+        cmds += f"create_atoms {t} single {x[0]} {x[1]} {x[2]} units box\n"
+        cmds += f"set atom {k} vx {v[0]} vy {v[1]} vz {v[2]} sph/rho {rho}\n"
+    for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
+        cmds += f"mass {t} {m}\n"
+    cmds += f"pair_style sph3d {H} viscosity {form}\n"
+    for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
+        extra = f" {nu}" if kind == "fluid" else ""
+        cmds += f"pair_coeff {t} {t} {kind} {rho0} {c0} {g}{extra}\n"
+    if with_fix:
+        cmds += "fix 1 all sph3d/euler\n"
+    cmds += "run 0\n"
+    L.commands_string(cmds)
+    n = L.get_natoms()
+    ids = L.numpy.extract_atom("id")[:n]
+    order = np.argsort(ids)
+    f = np.array(L.numpy.extract_atom("f")[:n])[order]
+    drho = np.array(L.numpy.extract_atom("drho")[:n])[order]
+    return f, drho
+
+
+@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("form", ["monaghan", "morris"])
+@pytest.mark.parametrize("with_fix,newton", [(False, "on"), (True, "on"), (True, "off")])
+def test_small_configurations(lammps_instance, case, form, with_fix, newton):
+    parts = CASES[case]
+    f, drho = run_case(lammps_instance, parts, form, with_fix, newton)
+    x = np.array([p[1] for p in parts])
+    v = np.array([p[2] for p in parts])
+    rho = np.array([p[3] for p in parts])
+    types = [p[0] for p in parts]
+    per = lambda k: {t: TYPES[t][k] for t in TYPES}  # noqa: E731
+    fluid = {t: TYPES[t][0] == "fluid" for t in TYPES}
+    fr, dr = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H, form=form)
+    assert np.max(np.abs(fr)) > 0 and np.max(np.abs(dr)) > 0
+    assert np.max(np.abs(f - fr)) <= 1e-12 * np.max(np.abs(fr))
+    assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))
+    if case == "four with wall pair":
+        # the boundary particles' drho comes from fluid neighbours only
+        assert dr[2] != 0.0 and dr[3] != 0.0
