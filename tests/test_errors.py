@@ -1,0 +1,88 @@
+"""Bad input ends the run with a LAMMPS error that names the style and the
+argument (checked in a subprocess: errors end the process in this build),
+never a crash, a NaN or a silent default."""
+
+import pytest
+
+from conftest import PREAMBLE, run_lmp
+
+BASE = PREAMBLE + """units si
+atom_style {atom_style}
+boundary {boundary}
+comm_modify vel {ghostvel}
+region box block 0 {L} 0 {L} 0 {L}
+create_box 2 box
+create_atoms 1 single 0.5 0.5 0.5 units box
+create_atoms 2 single 0.52 0.5 0.5 units box
+mass * {mass}
+{pair_style}
+{coeffs}
+{extra}
+run 0
+"""
+
+GOOD = dict(atom_style="sph3d", boundary="f f f", ghostvel="yes", L=1.0, mass=1e-3,
+            pair_style="pair_style sph3d 0.03",
+            coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6\npair_coeff 2 2 wall 1000 10 7", extra="")
+
+CASES = [
+    # pair_style arguments
+    (dict(pair_style="pair_style sph3d"), "pair_style sph3d command: expected the smoothing length h"),
+    (dict(pair_style="pair_style sph3d 0"), "pair_style sph3d: smoothing length h must be > 0, got 0"),
+    (dict(pair_style="pair_style sph3d -0.1"), "smoothing length h must be > 0, got -0.1"),
+    (dict(pair_style="pair_style sph3d 0.03 kvisc 0"), "pair_style sph3d: kvisc must be > 0, got 0"),
+    (dict(pair_style="pair_style sph3d 0.03 eta -1"), "pair_style sph3d: eta must be > 0, got -1"),
+    (dict(pair_style="pair_style sph3d 0.03 viscosity lucy"), "viscosity must be monaghan or morris, got 'lucy'"),
+    (dict(pair_style="pair_style sph3d 0.03 bogus 1"), "pair_style sph3d: unknown keyword 'bogus'"),
+    (dict(pair_style="pair_style sph3d 0.03 kvisc"), "pair_style sph3d: keyword 'kvisc' needs a value"),
+    # pair_coeff arguments
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7"), "pair_coeff sph3d: kind fluid takes 7 arguments"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6 3"), "pair_coeff sph3d: kind fluid takes 7 arguments"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6\npair_coeff 2 2 wall 1000 10 7 1e-6"),
+     "pair_coeff sph3d: kind wall takes 6 arguments"),
+    (dict(coeffs="pair_coeff 1 1 water 1000 10 7 1e-6"), "unknown particle kind 'water'"),
+    (dict(coeffs="pair_coeff 1 1 fluid 0 10 7 1e-6"), "pair_coeff sph3d: rho0 must be > 0, got 0"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 -5 7 1e-6"), "pair_coeff sph3d: c0 must be > 0, got -5"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 0 1e-6"), "pair_coeff sph3d: gamma must be > 0, got 0"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 -1"), "pair_coeff sph3d: nu must be >= 0, got -1"),
+    (dict(coeffs="pair_coeff 1 2 fluid 1000 10 7 1e-6"), "coefficients are per type, give the same type twice"),
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6"), "pair_style sph3d: type 2 has no pair_coeff"),
+    (dict(coeffs="pair_coeff 1 1 wall 1000 10 7\npair_coeff 2 2 wall 1000 10 7"), "no type is declared fluid"),
+    # masses: the mass command rejects non-positive values itself
+    (dict(mass="0"), "Invalid mass value"),
+    (dict(mass="-1"), "Invalid mass value"),
+    # cutoff against the box, per-particle state, ghost velocities
+    (dict(boundary="p p p", L=0.05), "cutoff 2.5h + skin = 0.076 is not smaller than the periodic box length 0.05 in x"),
+    (dict(atom_style="atomic"), "pair_style sph3d requires per-particle density and its rate: use atom_style sph3d"),
+    (dict(ghostvel="no"), "pair_style sph3d needs the velocities of ghost particles: add 'comm_modify vel yes'"),
+    (dict(extra="set atom 1 sph/rho -5"), "pair_style sph3d: 1 particles have a negative or non-finite density"),
+    # the integrator
+    (dict(extra="fix 1 all sph3d/euler 1"), "fix sph3d/euler takes no arguments after the group"),
+    (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/euler"),
+     "fix sph3d/euler requires pair_style sph3d"),
+]
+
+
+@pytest.mark.parametrize("change,message", CASES, ids=[c[1][:40] for c in CASES])
+def test_error(tmp_path, change, message):
+    deck = BASE.format(**dict(GOOD, **change))
+    p = run_lmp(deck, tmp_path, check=False)
+    out = p.stdout + p.stderr
+    assert p.returncode != 0, out[-2000:]
+    assert "ERROR" in out and message in out, out[-2000:]
+    assert "Segmentation" not in out and "signal" not in out.lower()
+
+
+def test_2d_is_refused(tmp_path):
+    deck = BASE.format(**GOOD).replace("units si\n", "units si\ndimension 2\n").replace(
+        "boundary f f f", "boundary f f p").replace("0 1.0 0 1.0 0 1.0", "0 1.0 0 1.0 -0.1 0.1").replace(
+        "0.5 0.5 0.5", "0.5 0.5 0.0").replace("0.52 0.5 0.5", "0.52 0.5 0.0")
+    p = run_lmp(deck, tmp_path, check=False)
+    assert p.returncode != 0
+    assert "pair_style sph3d requires a 3d simulation (dimension 3), this one is 2d" in p.stdout + p.stderr
+
+
+def test_good_deck_runs(tmp_path):
+    # the base deck itself is valid: each case above fails for its own reason
+    p = run_lmp(BASE.format(**GOOD), tmp_path, check=False)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
