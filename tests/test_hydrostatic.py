@@ -15,7 +15,7 @@ from conftest import EXAMPLES, read_dump_last, run_lmp
 
 def test_tank_at_rest(tmp_path):
     text = (EXAMPLES / "tank" / "in.tank").read_text().replace(
-        "include        ../common/", "include        %s/common/" % EXAMPLES)
+        "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
     run_lmp(text, tmp_path, vars_={"nthermo": 100})
     # thermo: step time max-speed min-z of the fluid, every 100 steps
     log = (tmp_path / "log.lammps").read_text().splitlines()

@@ -16,7 +16,7 @@ STEPS = 50
 
 def deck_text(outname):
     text = (EXAMPLES / "collapse" / "in.collapse").read_text().replace(
-        "include        ../common/", "include        %s/common/" % EXAMPLES)
+        "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
     return text.replace("run            ${nrun}",
                         "undump snap\ndump fin all custom %d %s id type x y z vx vy vz c_rho\n"
                         "dump_modify fin format float %%.17g\nrun %d" % (STEPS, outname, STEPS))

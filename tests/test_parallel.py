@@ -17,7 +17,7 @@ STEPS = 150
 def final_state(tmp_path, np_, newton):
     wd = tmp_path / f"np{np_}_{newton}"
     wd.mkdir()
-    text = DECK.read_text().replace("include        ../common/", "include        %s/common/" % EXAMPLES)
+    text = DECK.read_text().replace("variable edir   index ..", "variable edir   index %s" % EXAMPLES)
     text = text.replace("atom_style     sph3d", "atom_style     sph3d\nnewton %s" % newton)
     text = text.replace("run            ${nrun}",
                         "undump snap\ndump fin all custom %d final.dump id type x y z vx vy vz c_rho\n"

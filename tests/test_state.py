@@ -58,7 +58,7 @@ run 0
 
 def collapse(steps):
     text = (EXAMPLES / "collapse" / "in.collapse").read_text().replace(
-        "include        ../common/", "include        %s/common/" % EXAMPLES)
+        "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
     return text.replace("fix            bal all balance 200 1.1 shift x 10 1.05\n", "").replace(
         "thermo_style   custom step time c_xmax f_bal", "thermo_style   custom step time c_xmax").replace(
         "run            ${nrun}", "undump snap\nrun %d" % steps)

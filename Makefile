@@ -1,0 +1,44 @@
+# SPH3D front door. Each target does the whole set-up on a fresh Debian 12
+# machine (Debian packages, the matching LAMMPS headers, the build).
+#   make demo    build, then run examples/collapse on all cores
+#   make test    build, then run the test suite
+#   make build   just the set-up and the library (build/libsph3d.so)
+
+PY        ?= /usr/bin/python3
+NP        ?= $(shell nproc)
+BUILD     ?= build
+export OMPI_ALLOW_RUN_AS_ROOT = 1
+export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
+export OMP_NUM_THREADS = 1
+export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
+
+.PHONY: all setup build test demo clean install
+
+all: build
+
+setup:
+	@bash tools/setup.sh > /dev/null
+
+build: setup
+	@LSRC=$$(bash tools/setup.sh) && \
+	  cmake -S . -B $(BUILD) -DLAMMPS_SOURCE_DIR=$$LSRC > $(BUILD).cmake.log 2>&1 || { cat $(BUILD).cmake.log; exit 1; }
+	@cmake --build $(BUILD) -j $(NP)
+	@rm -f $(BUILD).cmake.log
+
+test: build
+	$(PY) -m pytest -ra tests
+
+demo: build
+	@mkdir -p out/collapse
+	cd out/collapse && mpirun -np $(NP) --oversubscribe --bind-to none \
+	  lmp -in $(CURDIR)/examples/collapse/in.collapse -var edir $(CURDIR)/examples -var dr 0.01 -var tend 0.5 -log log.lammps \
+	  -var out collapse | grep -E "^ +[0-9]+ |^Step|Loop time"
+	@echo "demo: output in out/collapse (collapse.dump: id type x y z vx vy vz rho every 0.05 s; log.lammps)"
+
+install: build
+	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d
+	install -m 644 python/sph3d/*.py $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
+	install -m 755 $(BUILD)/libsph3d.so $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
+
+clean:
+	rm -rf $(BUILD) out
