@@ -19,7 +19,9 @@
 #include "version.h"
 
 #include "atom_vec_sph3d.h"
+#include "fix_sph3d_dt.h"
 #include "fix_sph3d_euler.h"
+#include "fix_sph3d_flowrate.h"
 #include "pair_sph3d.h"
 #include "sph3d_kernel.h"
 
@@ -39,6 +41,8 @@ struct FixEntry {
 };
 const FixEntry fix_styles[] = {
     {"sph3d/euler", &fix_creator<FixSPH3DEuler>},
+    {"sph3d/dt", &fix_creator<FixSPH3DDt>},
+    {"sph3d/flowrate", &fix_creator<FixSPH3DFlowrate>},
 };
 
 // stops with a LAMMPS error when the running library is not the one built against

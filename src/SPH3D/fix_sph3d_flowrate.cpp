@@ -1,0 +1,179 @@
+/* SPH3D: fix sph3d/flowrate. The paper drives its channel and hill flows with
+   "an external horizontal force F^e updated at each temporal iteration in
+   order to impose the correct mass flow rate" (Issa, Lee, Violeau, Laurence
+   2005). Here, after the forces of step n (post_force):
+
+     U^n   = sum m u_d / sum m over the fluid of the group        (mass-weighted bulk velocity)
+     D^n   = (U^n - U^{n-1}) / dt^{n-1} - F^{n-1}                 (measured mean of the other accelerations)
+     Dt^n  = (1 - beta) Dt^{n-1} + beta D^n                      (smoothed; Dt = D at the first update)
+     F^n   = alpha (U0 - U^n) / dt^n - Dt^n
+
+   and m F^n is added along d to every fluid particle of the group. With
+   alpha = beta = 1 this is the dead-beat rule F^n = F^{n-1} + (U0-U^n)/dt^n
+   - (U^n-U^{n-1})/dt^{n-1}, which asks the next step to land on U0 and so passes
+   step-to-step noise straight into F; alpha < 1 relaxes the correction over
+   about 1/alpha steps and beta < 1 averages the drag estimate over about 1/beta
+   steps, so noise in U is not amplified. One MPI_Allreduce per step. F and the
+   controller's memory are written to restart files. */
+
+#include "fix_sph3d_flowrate.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "pair_sph3d.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixSPH3DFlowrate::FixSPH3DFlowrate(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), dir(0), target(0.0), alpha(0.1), beta(0.02), fbody(0.0), ubar(0.0),
+    ubar_prev(0.0), dt_prev(0.0), drag(0.0), started(0), pair(nullptr)
+{
+  if (narg < 5)
+    error->all(FLERR, "fix sph3d/flowrate: expected fix ID group sph3d/flowrate x|y|z U0 [keyword value ...]");
+  const std::string d = arg[3];
+  if (d == "x") dir = 0;
+  else if (d == "y") dir = 1;
+  else if (d == "z") dir = 2;
+  else error->all(FLERR, "fix sph3d/flowrate: direction must be x, y or z, got '{}'", d);
+  target = utils::numeric(FLERR, arg[4], false, lmp);
+  if (!(target > 0.0))
+    error->all(FLERR, "fix sph3d/flowrate: target bulk velocity U0 must be > 0, got {} "
+               "(reverse the flow by the sign of the geometry, not of U0)", arg[4]);
+  int iarg = 5;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) error->all(FLERR, "fix sph3d/flowrate: keyword '{}' needs a value", key);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(value > 0.0 && value <= 1.0))
+      error->all(FLERR, "fix sph3d/flowrate: {} must be in (0, 1], got {}", key, arg[iarg + 1]);
+    if (key == "relax") alpha = value;
+    else if (key == "smooth") beta = value;
+    else error->all(FLERR, "fix sph3d/flowrate: unknown keyword '{}'", key);
+    iarg += 2;
+  }
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  restart_global = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPH3DFlowrate::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPH3DFlowrate::init()
+{
+  pair = dynamic_cast<PairSPH3D *>(force->pair_match("^sph3d", 0));
+  if (!pair) error->all(FLERR, "fix sph3d/flowrate requires pair_style sph3d");
+  int nfluid = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && pair->is_fluid(atom->type[i])) nfluid++;
+  MPI_Allreduce(&nfluid, &all, 1, MPI_INT, MPI_SUM, world);
+  if (all == 0) error->all(FLERR, "fix sph3d/flowrate: group {} has no fluid particle", group->names[igroup]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPH3DFlowrate::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPH3DFlowrate::bulk_velocity()
+{
+  const double *const *v = atom->v;
+  const double *mass = atom->mass;
+  const int *type = atom->type, *mask = atom->mask;
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
+    local[0] += mass[type[i]] * v[i][dir];
+    local[1] += mass[type[i]];
+  }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[0] / all[1];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPH3DFlowrate::post_force(int /*vflag*/)
+{
+  const double dt = update->dt;
+  ubar = bulk_velocity();
+  // the force of this step is recomputed at setup (a run after a run, or a
+  // restart): only a real step advances the controller's memory
+  if (update->setupflag && started) {
+  } else {
+    if (started) {
+      const double d = (ubar - ubar_prev) / dt_prev - fbody;
+      drag = (started > 1) ? (1.0 - beta) * drag + beta * d : d;
+    }
+    fbody = alpha * (target - ubar) / dt - drag;
+    ubar_prev = ubar;
+    dt_prev = dt;
+    started = (started > 1) ? started : started + 1;
+  }
+
+  double **f = atom->f;
+  const double *mass = atom->mass;
+  const int *type = atom->type, *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && pair->is_fluid(type[i])) f[i][dir] += mass[type[i]] * fbody;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPH3DFlowrate::compute_scalar()
+{
+  return fbody;
+}
+
+/* vector: 1 F (per unit mass), 2 bulk velocity U, 3 target U0 */
+double FixSPH3DFlowrate::compute_vector(int n)
+{
+  if (n == 0) return fbody;
+  if (n == 1) return ubar;
+  return target;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPH3DFlowrate::write_restart(FILE *fp)
+{
+  double list[6] = {fbody, ubar, ubar_prev, dt_prev, drag, (double) started};
+  if (comm->me == 0) {
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(list), 1, fp);
+  }
+}
+
+void FixSPH3DFlowrate::restart(char *buf)
+{
+  const double *list = (const double *) buf;
+  fbody = list[0];
+  ubar = list[1];
+  ubar_prev = list[2];
+  dt_prev = list[3];
+  drag = list[4];
+  started = (int) list[5];
+}

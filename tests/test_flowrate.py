@@ -1,0 +1,74 @@
+"""fix sph3d/flowrate on the constant-section channel (examples/poiseuille,
+H/dr = 12, morris form, 1.5 viscous times): the bulk velocity reaches U0 = 2/3
+within 1 % and stays there; the converged force equals the analytic one within
+5 %; F does not oscillate (its relative standard deviation over the second
+half is below 1 %); and a run split by a restart ends with the same F and bulk
+velocity as the unsplit run, to round-off.
+
+The analytic force: a plane Poiseuille flow of bulk velocity U_b needs
+F = 12 nu U_b / H^2. The fix measures the mean over particles, which sit on
+layers z_k = k dr; for the same F that mean is sum_k z_k (H - z_k) F / (2 nu n),
+8 % above U_b at H/dr = 12, so F is compared with U0 / mean_k(z_k (H-z_k)/(2 nu))."""
+
+import numpy as np
+
+from conftest import EXAMPLES, PREAMBLE, run_lmp
+
+N = 12
+DECK = EXAMPLES / "poiseuille" / "in.poiseuille"
+
+
+def thermo(log):
+    lines = log.splitlines()
+    out = []
+    for i, l in enumerate(lines):
+        if l.split()[:2] == ["Step", "Time"]:
+            for r in lines[i + 1:]:
+                if r.startswith("Loop"):
+                    break
+                out.append([float(x) for x in r.split()])
+    return np.array(out)
+
+
+def test_flowrate_channel(tmp_path):
+    run_lmp(DECK, tmp_path, vars_=dict(tend=1.5, N=N, visc="morris", drive="flowrate"))
+    th = thermo((tmp_path / "log.lammps").read_text())
+    u0 = 2.0 / 3.0
+    half = th[len(th) // 2:]
+    assert np.all(np.abs(half[:, 4] / u0 - 1) < 0.01)
+    z = np.arange(1, N) / N
+    f_exact = u0 / np.mean(z * (1 - z) / 2.0)
+    F = half[:, 3]
+    print("F = %.4f, analytic %.4f (12 nu U0/H^2 = 8), rel std %.2e" % (F.mean(), f_exact, F.std() / F.mean()))
+    assert abs(F.mean() / f_exact - 1) < 0.05
+    assert F.std() / F.mean() < 0.01
+
+
+def test_flowrate_restart(tmp_path):
+    for d in ("whole", "split"):
+        (tmp_path / d).mkdir()
+    v = dict(tend=0.3, N=N, visc="morris", drive="flowrate", nxy=6)
+    run_lmp(DECK, tmp_path / "whole", vars_=v)
+    text = DECK.read_text().replace("run            ${nrun}",
+                                    "run $(floor(v_nrun/2))\nwrite_restart half.restart")
+    run_lmp(text, tmp_path / "split", vars_=v)
+    second = PREAMBLE + """read_restart half.restart
+comm_modify vel yes
+group fluid type 1
+neighbor 0.03 bin
+neigh_modify every 1 delay 0 check yes
+fix drive fluid sph3d/flowrate x $(2.0/3.0)
+fix step all sph3d/euler
+timestep {dt}
+compute ux fluid reduce ave vx
+thermo_style custom step time c_ux f_drive[1] f_drive[2]
+thermo 10
+run {n}
+"""
+    dt = 0.125 * (1.2 / N) ** 2
+    a = thermo((tmp_path / "whole" / "log.lammps").read_text())[-1]
+    nrun = int(a[0])
+    run_lmp(second.format(dt=dt, n=nrun - nrun // 2), tmp_path / "split")
+    b = thermo((tmp_path / "split" / "log.lammps").read_text())[-1]
+    assert a[0] == b[0] == nrun
+    assert abs(a[3] - b[3]) <= 1e-10 * abs(a[3]) and abs(a[4] - b[4]) <= 1e-12
