@@ -60,6 +60,25 @@ CASES = [
     (dict(extra="fix 1 all sph3d/euler 1"), "fix sph3d/euler takes no arguments after the group"),
     (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/euler"),
      "fix sph3d/euler requires pair_style sph3d"),
+    # the adaptive time step
+    (dict(extra="fix 1 all sph3d/dt cfl 0"), "fix sph3d/dt: cfl must be > 0, got 0"),
+    (dict(extra="fix 1 all sph3d/dt visc -1"), "fix sph3d/dt: visc must be > 0, got -1"),
+    (dict(extra="fix 1 all sph3d/dt courant 0.3"), "fix sph3d/dt: unknown keyword 'courant'"),
+    (dict(extra="fix 1 all sph3d/dt force"), "fix sph3d/dt: keyword 'force' needs a value"),
+    (dict(extra="fix 1 all sph3d/dt min 1e-3 max 1e-4"), "fix sph3d/dt: min 0.001 is larger than max 0.0001"),
+    (dict(extra="group w type 2\nfix 1 w sph3d/dt"), "fix sph3d/dt: group w has no fluid particle"),
+    (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/dt"),
+     "fix sph3d/dt requires pair_style sph3d"),
+    # the flow-rate forcing
+    (dict(extra="fix 1 all sph3d/flowrate x"), "fix sph3d/flowrate: expected fix ID group sph3d/flowrate"),
+    (dict(extra="fix 1 all sph3d/flowrate w 1.0"), "fix sph3d/flowrate: direction must be x, y or z, got 'w'"),
+    (dict(extra="fix 1 all sph3d/flowrate x 0"), "fix sph3d/flowrate: target bulk velocity U0 must be > 0, got 0"),
+    (dict(extra="fix 1 all sph3d/flowrate x 1 relax 2"), "fix sph3d/flowrate: relax must be in (0, 1], got 2"),
+    (dict(extra="fix 1 all sph3d/flowrate x 1 smooth 0"), "fix sph3d/flowrate: smooth must be in (0, 1], got 0"),
+    (dict(extra="fix 1 all sph3d/flowrate x 1 gain 1"), "fix sph3d/flowrate: unknown keyword 'gain'"),
+    (dict(extra="group w type 2\nfix 1 w sph3d/flowrate x 1"), "fix sph3d/flowrate: group w has no fluid particle"),
+    (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/flowrate x 1"),
+     "fix sph3d/flowrate requires pair_style sph3d"),
 ]
 
 
