@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import sph3d
+from sph_reference import dw as dw_closed  # the piecewise derivative, shared with the pair checks
 
 SIGMA3 = 1.0 / (20.0 * math.pi)
 KNOTS = (0.0, 0.5, 1.5, 2.5)
@@ -21,16 +22,6 @@ def w_closed(q):
         return (2.5 - q) ** 4 - 5 * (1.5 - q) ** 4
     if q < 2.5:
         return (2.5 - q) ** 4
-    return 0.0
-
-
-def dw_closed(q):
-    if q < 0.5:
-        return -4 * (2.5 - q) ** 3 + 20 * (1.5 - q) ** 3 - 40 * (0.5 - q) ** 3
-    if q < 1.5:
-        return -4 * (2.5 - q) ** 3 + 20 * (1.5 - q) ** 3
-    if q < 2.5:
-        return -4 * (2.5 - q) ** 3
     return 0.0
 
 

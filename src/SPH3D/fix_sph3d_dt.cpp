@@ -85,12 +85,7 @@ void FixSPH3DDt::init()
       c0max = std::fmax(c0max, c0[i]);
       numax = std::fmax(numax, nu[i]);
     }
-  int nfluid = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && pair->is_fluid(atom->type[i])) nfluid++;
-  int all;
-  MPI_Allreduce(&nfluid, &all, 1, MPI_INT, MPI_SUM, world);
-  if (all == 0) error->all(FLERR, "fix sph3d/dt: group {} has no fluid particle", group->names[igroup]);
+  if (pair->count_fluid(groupbit) == 0) error->all(FLERR, "fix sph3d/dt: group {} has no fluid particle", group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */

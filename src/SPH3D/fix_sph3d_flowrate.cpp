@@ -82,11 +82,7 @@ void FixSPH3DFlowrate::init()
 {
   pair = dynamic_cast<PairSPH3D *>(force->pair_match("^sph3d", 0));
   if (!pair) error->all(FLERR, "fix sph3d/flowrate requires pair_style sph3d");
-  int nfluid = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && pair->is_fluid(atom->type[i])) nfluid++;
-  MPI_Allreduce(&nfluid, &all, 1, MPI_INT, MPI_SUM, world);
-  if (all == 0) error->all(FLERR, "fix sph3d/flowrate: group {} has no fluid particle", group->names[igroup]);
+  if (pair->count_fluid(groupbit) == 0) error->all(FLERR, "fix sph3d/flowrate: group {} has no fluid particle", group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -525,6 +525,17 @@ void PairSPH3D::fill_unset_density()
 
 /* ---------------------------------------------------------------------- */
 
+bigint PairSPH3D::count_fluid(int groupbit)
+{
+  bigint mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && kind[atom->type[i]] == FLUID) mine++;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairSPH3D::init_one(int i, int j)
 {
   // nu of a pair: the mean of two fluids; the fluid's own with a boundary particle
