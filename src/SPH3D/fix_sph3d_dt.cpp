@@ -72,8 +72,7 @@ int FixSPH3DDt::setmask()
 
 void FixSPH3DDt::init()
 {
-  pair = dynamic_cast<PairSPH3D *>(force->pair_match("^sph3d", 0));
-  if (!pair) error->all(FLERR, "fix sph3d/dt requires pair_style sph3d");
+  pair = PairSPH3D::require(lmp, "sph3d/dt", groupbit, group->names[igroup]);
   int dim;
   h = *(double *) pair->extract("h", dim);
   const int *kind = (const int *) pair->extract("kind", dim);
@@ -85,7 +84,6 @@ void FixSPH3DDt::init()
       c0max = std::fmax(c0max, c0[i]);
       numax = std::fmax(numax, nu[i]);
     }
-  if (pair->count_fluid(groupbit) == 0) error->all(FLERR, "fix sph3d/dt: group {} has no fluid particle", group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */

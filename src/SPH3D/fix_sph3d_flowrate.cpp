@@ -80,9 +80,7 @@ int FixSPH3DFlowrate::setmask()
 
 void FixSPH3DFlowrate::init()
 {
-  pair = dynamic_cast<PairSPH3D *>(force->pair_match("^sph3d", 0));
-  if (!pair) error->all(FLERR, "fix sph3d/flowrate requires pair_style sph3d");
-  if (pair->count_fluid(groupbit) == 0) error->all(FLERR, "fix sph3d/flowrate: group {} has no fluid particle", group->names[igroup]);
+  pair = PairSPH3D::require(lmp, "sph3d/flowrate", groupbit, group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -175,9 +175,7 @@ template <int NEWTON_PAIR> void PairSPH3D::continuity_eval()
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cut2) continue;
-      const double r = std::sqrt(rsq);
-      const double rinv = (r > 0.0) ? 1.0 / r : 0.0;
-      const double F = grad_pref * KernelM5::dw(r * inv_h) * rinv;
+      const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
       const double urF = ((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * F;
       drhoi += mass[type[j]] * urF;                              // Eq. (7)
       if (NEWTON_PAIR || j < nlocal) drho[j] += mi * urF;    // Eq. (7) / Eq. (13)
@@ -261,10 +259,7 @@ template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval(
       if (rsq >= cut2) continue;
 
       const int jtype = type[j];
-      const double r = std::sqrt(rsq);
-      const double rinv = (r > 0.0) ? 1.0 / r : 0.0;
-      // grad_a w_ab = F r_ab, F = W'(r)/r
-      const double F = grad_pref * KernelM5::dw(r * inv_h) * rinv;
+      const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);    // grad_a w_ab = F r_ab
       const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       const double mj = mass[jtype];
 
@@ -521,6 +516,20 @@ void PairSPH3D::fill_unset_density()
   if (all[0] && comm->me == 0)
     utils::logmesg(lmp, "pair sph3d: set rho = rho0 of its type on {} particles created without a density\n",
                    all[0]);
+}
+
+/* ----------------------------------------------------------------------
+   for the fixes of the package: the pair style, or an error naming the fix;
+   optionally also an error when the fix's group holds no fluid particle
+------------------------------------------------------------------------- */
+
+PairSPH3D *PairSPH3D::require(LAMMPS *lmp, const char *fixstyle, int groupbit, const char *groupname)
+{
+  PairSPH3D *pair = dynamic_cast<PairSPH3D *>(lmp->force->pair_match("^sph3d", 0));
+  if (!pair) lmp->error->all(FLERR, "fix {} requires pair_style sph3d", fixstyle);
+  if (groupname && pair->count_fluid(groupbit) == 0)
+    lmp->error->all(FLERR, "fix {}: group {} has no fluid particle", fixstyle, groupname);
+  return pair;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -37,6 +37,8 @@ class PairSPH3D : public Pair {
   // for the fixes of the package
   int is_fluid(int itype) const { return kind[itype] == FLUID; }
   bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
+  static PairSPH3D *require(class LAMMPS *, const char *fixstyle, int groupbit = 0,
+                            const char *groupname = nullptr);
   void continuity();          // Eq. (7) alone into atom->drho (owned particles)
   void forward_density();     // rho of owned particles to their ghosts
   int external_continuity;    // 1: a fix calls continuity(); compute() skips Eq. (7)
