@@ -79,6 +79,15 @@ CASES = [
     (dict(extra="group w type 2\nfix 1 w sph3d/flowrate x 1"), "fix sph3d/flowrate: group w has no fluid particle"),
     (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/flowrate x 1"),
      "fix sph3d/flowrate requires pair_style sph3d"),
+    # output at physical times
+    (dict(extra="fix 1 all sph3d/sample"), "fix sph3d/sample: expected fix ID group sph3d/sample T"),
+    (dict(extra="fix 1 all sph3d/sample 0"), "fix sph3d/sample: interval T must be > 0, got 0"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 dump"), "fix sph3d/sample: keyword 'dump' needs at least one dump ID"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 dump nosuch"), "fix sph3d/sample: no dump with ID nosuch"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 thermo maybe"), "fix sph3d/sample: thermo must be yes or no, got 'maybe'"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 every 2"), "fix sph3d/sample: unknown keyword 'every'"),
+    (dict(extra="fix 1 all sph3d/sample 0.1\nfix 2 all sph3d/dt"),
+     "fix sph3d/sample 1 must be defined after fix sph3d/dt 2"),
 ]
 
 

@@ -16,10 +16,8 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
-#include "integrate.h"
-#include "modify.h"
 #include "pair_sph3d.h"
-#include "respa.h"
+#include "sph3d_timestep.h"
 #include "update.h"
 
 #include <cmath>
@@ -128,14 +126,7 @@ void FixSPH3DDt::end_of_step()
   double dt = dt_parts[active - 1];    // Eq. (9)
   if (dtmin > 0.0 && dt < dtmin) { dt = dtmin; active = 0; }
   if (dtmax > 0.0 && dt > dtmax) { dt = dtmax; active = 0; }
-  if (dt == update->dt) return;
-
-  update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
-  if (utils::strmatch(update->integrate_style, "^respa")) update->integrate->reset_dt();
-  if (force->pair) force->pair->reset_dt();
-  for (int i = 0; i < modify->nfix; i++) modify->fix[i]->reset_dt();
+  SPH3D::set_timestep(lmp, dt);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,6 +22,7 @@
 #include "fix_sph3d_dt.h"
 #include "fix_sph3d_euler.h"
 #include "fix_sph3d_flowrate.h"
+#include "fix_sph3d_sample.h"
 #include "pair_sph3d.h"
 #include "sph3d_kernel.h"
 
@@ -43,6 +44,7 @@ const FixEntry fix_styles[] = {
     {"sph3d/euler", &fix_creator<FixSPH3DEuler>},
     {"sph3d/dt", &fix_creator<FixSPH3DDt>},
     {"sph3d/flowrate", &fix_creator<FixSPH3DFlowrate>},
+    {"sph3d/sample", &fix_creator<FixSPH3DSample>},
 };
 
 // stops with a LAMMPS error when the running library is not the one built against
