@@ -72,3 +72,26 @@ run {n}
     b = thermo((tmp_path / "split" / "log.lammps").read_text())[-1]
     assert a[0] == b[0] == nrun
     assert abs(a[3] - b[3]) <= 1e-10 * abs(a[3]) and abs(a[4] - b[4]) <= 1e-12
+
+
+def test_flowrate_from_python(tmp_path):
+    """The same deck, preamble and all, run through the Python module (L.file)
+    gives the F and bulk velocity of the lmp run, to the 8 digits thermo prints."""
+    import os
+    from lammps import lammps
+    v = dict(tend=0.1, N=N, visc="morris", drive="flowrate")
+    run_lmp(DECK, tmp_path, vars_=v)
+    a = thermo((tmp_path / "log.lammps").read_text())[-1]
+    args = ["-log", "none", "-screen", "none"]
+    for k, x in v.items():
+        args += ["-var", k, str(x)]
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        L = lammps(cmdargs=args)
+        L.file(str(DECK))
+        F, U = L.extract_fix("drive", 0, 1, 0), L.extract_fix("drive", 0, 1, 1)
+        L.close()
+    finally:
+        os.chdir(cwd)
+    assert abs(F - a[3]) <= 1e-7 * abs(a[3]) and abs(U - a[4]) <= 1e-7 * abs(a[4])
