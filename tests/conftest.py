@@ -46,17 +46,9 @@ def run_lmp(deck, cwd, np_=1, vars_=None, check=True, timeout=900):
 
 
 def read_dump_last(path):
-    """The last frame of a LAMMPS text dump: dict column -> array, sorted by id.
-    (A plain reader for exactness tests; analysis code uses MDAnalysis.)"""
-    lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
-    i0 = starts[-1]
-    cols = lines[i0].split()[2:]
-    n = int(lines[i0 - 7]) if lines[i0 - 8].startswith("ITEM: NUMBER") else None
-    rows = lines[i0 + 1:i0 + 1 + n] if n else lines[i0 + 1:]
-    a = np.array([[float(x) for x in r.split()] for r in rows])
-    a = a[np.argsort(a[:, 0])]
-    return {c: a[:, k] for k, c in enumerate(cols)}
+    """The last frame of a LAMMPS text dump at full precision, sorted by id."""
+    from sph3d.analysis import read_dump_exact
+    return read_dump_exact(path)
 
 
 @pytest.fixture

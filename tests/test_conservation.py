@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 
-@pytest.mark.parametrize("form", ["monaghan", "morris"])
-def test_blob_momentum(lammps_instance, form):
+@pytest.mark.parametrize("form,summation", [("monaghan", "fast"), ("morris", "fast"), ("monaghan", "ordered")])
+def test_blob_momentum(lammps_instance, form, summation):
     L = lammps_instance
     L.commands_string(f"""
 units si
@@ -25,7 +25,7 @@ mass 1 1.0e-3
 velocity all create 1.0 4928459 dist gaussian loop geom
 set group all sph/rho 1000
 displace_atoms all random 0.001 0.001 0.001 12345 units box
-pair_style sph3d 0.012 viscosity {form}
+pair_style sph3d 0.012 viscosity {form} summation {summation}
 pair_coeff 1 1 fluid 1000 10 7 1.0e-3
 fix 1 all sph3d/euler
 timestep 2.0e-4

@@ -35,7 +35,7 @@ def test_dt_and_sample_ranks(tmp_path, np_):
 def test_flowrate_ranks(tmp_path):
     (tmp_path / "one").mkdir()
     (tmp_path / "two").mkdir()
-    v = dict(tend=0.25, N=12, visc="morris", drive="flowrate")
+    v = dict(H=1, nu=1, ub=2.0 / 3.0, tend=0.25, N=12, visc="morris", drive="flowrate")
     run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path / "one", vars_=v)
     run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path / "two", np_=2, vars_=v)
     a = thermo((tmp_path / "one" / "log.lammps").read_text())[-1]

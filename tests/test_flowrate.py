@@ -7,8 +7,9 @@ velocity as the unsplit run, to round-off.
 
 The analytic force: a plane Poiseuille flow of bulk velocity U_b needs
 F = 12 nu U_b / H^2. The fix measures the mean over particles, which sit on
-layers z_k = k dr; for the same F that mean is sum_k z_k (H - z_k) F / (2 nu n),
-8 % above U_b at H/dr = 12, so F is compared with U0 / mean_k(z_k (H-z_k)/(2 nu))."""
+layers z_k = k dr; for that F the mean is mean_k z_k (H - z_k) F / (2 nu), which
+the deck asks to be U_b N/(N-1) (the same flux), so F is compared with
+U0 / mean_k(z_k (H-z_k)/(2 nu)) (= 8.05 here, against 12 nu U_b/H^2 = 8)."""
 
 import numpy as np
 
@@ -31,9 +32,9 @@ def thermo(log):
 
 
 def test_flowrate_channel(tmp_path):
-    run_lmp(DECK, tmp_path, vars_=dict(tend=1.5, N=N, visc="morris", drive="flowrate"))
+    run_lmp(DECK, tmp_path, vars_=dict(H=1, nu=1, ub=2.0 / 3.0, tend=1.5, N=N, visc="morris", drive="flowrate"))
     th = thermo((tmp_path / "log.lammps").read_text())
-    u0 = 2.0 / 3.0
+    u0 = 2.0 / 3.0 * N / (N - 1)   # the fix's target: the deck's U_b N/(N-1)
     half = th[len(th) // 2:]
     assert np.all(np.abs(half[:, 4] / u0 - 1) < 0.01)
     z = np.arange(1, N) / N
@@ -47,7 +48,7 @@ def test_flowrate_channel(tmp_path):
 def test_flowrate_restart(tmp_path):
     for d in ("whole", "split"):
         (tmp_path / d).mkdir()
-    v = dict(tend=0.3, N=N, visc="morris", drive="flowrate", nxy=6)
+    v = dict(H=1, nu=1, ub=2.0 / 3.0, tend=0.3, N=N, visc="morris", drive="flowrate", nxy=6)
     run_lmp(DECK, tmp_path / "whole", vars_=v)
     text = DECK.read_text().replace("run            ${nrun}",
                                     "run $(floor(v_nrun/2))\nwrite_restart half.restart")
@@ -57,7 +58,7 @@ comm_modify vel yes
 group fluid type 1
 neighbor 0.03 bin
 neigh_modify every 1 delay 0 check yes
-fix drive fluid sph3d/flowrate x $(2.0/3.0)
+fix drive fluid sph3d/flowrate x $(2.0/3.0*12/11)
 fix step all sph3d/euler
 timestep {dt}
 compute ux fluid reduce ave vx
@@ -79,7 +80,7 @@ def test_flowrate_from_python(tmp_path):
     gives the F and bulk velocity of the lmp run, to the 8 digits thermo prints."""
     import os
     from lammps import lammps
-    v = dict(tend=0.1, N=N, visc="morris", drive="flowrate")
+    v = dict(H=1, nu=1, ub=2.0 / 3.0, tend=0.1, N=N, visc="morris", drive="flowrate")
     run_lmp(DECK, tmp_path, vars_=v)
     a = thermo((tmp_path / "log.lammps").read_text())[-1]
     args = ["-log", "none", "-screen", "none"]

@@ -29,7 +29,7 @@ CASES = {
 }
 
 
-def run_case(L, parts, form, with_fix, newton):
+def run_case(L, parts, form, with_fix, newton, summation="fast"):
     cmds = f"""
 units si
 atom_style sph3d
@@ -45,7 +45,7 @@ create_box 4 box
         cmds += f"set atom {k} vx {v[0]} vy {v[1]} vz {v[2]} sph/rho {rho}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         cmds += f"mass {t} {m}\n"
-    cmds += f"pair_style sph3d {H} viscosity {form}\n"
+    cmds += f"pair_style sph3d {H} viscosity {form} summation {summation}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         extra = f" {nu}" if kind == "fluid" else ""
         cmds += f"pair_coeff {t} {t} {kind} {rho0} {c0} {g}{extra}\n"
@@ -63,10 +63,12 @@ create_box 4 box
 
 @pytest.mark.parametrize("case", list(CASES))
 @pytest.mark.parametrize("form", ["monaghan", "morris"])
-@pytest.mark.parametrize("with_fix,newton", [(False, "on"), (True, "on"), (True, "off")])
-def test_small_configurations(lammps_instance, case, form, with_fix, newton):
+@pytest.mark.parametrize("with_fix,newton,summation", [(False, "on", "fast"), (True, "on", "fast"),
+                                                       (True, "off", "fast"), (False, "on", "ordered"),
+                                                       (True, "on", "ordered")])
+def test_small_configurations(lammps_instance, case, form, with_fix, newton, summation):
     parts = CASES[case]
-    f, drho = run_case(lammps_instance, parts, form, with_fix, newton)
+    f, drho = run_case(lammps_instance, parts, form, with_fix, newton, summation)
     x = np.array([p[1] for p in parts])
     v = np.array([p[2] for p in parts])
     rho = np.array([p[3] for p in parts])

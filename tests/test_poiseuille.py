@@ -18,7 +18,8 @@ from conftest import EXAMPLES, run_lmp
 
 
 def centreline(tmp_path, **v):
-    run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path, vars_=dict(tend=1.5, **v))
+    run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path,
+            vars_=dict(H=1, nu=1, ub=2.0 / 3.0, drive="force", tend=1.5, **v))
     lines = [l.split() for l in (tmp_path / "poiseuille.profile").read_text().splitlines()
              if not l.startswith("#")]
     head = max(k for k, l in enumerate(lines) if len(l) == 3)  # "step nbins count" of the last block

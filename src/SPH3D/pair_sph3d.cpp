@@ -30,9 +30,11 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "sph3d_kernel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -55,6 +57,9 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   comm_forward = 1;               // rho
   comm_reverse = 1;               // drho
   external_continuity = 0;
+  ordered = 0;
+  sorted_at = -1;
+  background = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -118,19 +123,49 @@ void PairSPH3D::compute(int eflag, int vflag)
 
 template <int VISC> void PairSPH3D::dispatch(int newton, int ev)
 {
+  if (ordered) sort_neighbors();
+  const int mode = ordered ? 2 : (newton ? 1 : 0);
   if (external_continuity) {
-    if (ev) {
-      if (newton) eval<1, 1, VISC, 0>(); else eval<0, 1, VISC, 0>();
-    } else {
-      if (newton) eval<1, 0, VISC, 0>(); else eval<0, 0, VISC, 0>();
-    }
+    if (ev) dispatch_list<1, VISC, 0>(mode); else dispatch_list<0, VISC, 0>(mode);
   } else {
-    if (ev) {
-      if (newton) eval<1, 1, VISC, 1>(); else eval<0, 1, VISC, 1>();
-    } else {
-      if (newton) eval<1, 0, VISC, 1>(); else eval<0, 0, VISC, 1>();
-    }
-    if (newton) comm->reverse_comm_pair(this);    // drho of ghosts back to owners
+    if (ev) dispatch_list<1, VISC, 1>(mode); else dispatch_list<0, VISC, 1>(mode);
+    if (mode == 1) comm->reverse_comm_pair(this);    // drho of ghosts back to owners
+  }
+}
+
+template <int EVFLAG, int VISC, int CONT> void PairSPH3D::dispatch_list(int mode)
+{
+  if (mode == 2) eval<2, EVFLAG, VISC, CONT>();
+  else if (mode == 1) eval<1, EVFLAG, VISC, CONT>();
+  else eval<0, EVFLAG, VISC, CONT>();
+}
+
+/* ----------------------------------------------------------------------
+   summation ordered: every particle sums its neighbours in the order of their
+   atom IDs (then positions, for periodic images of one particle), over a full
+   list, and only into itself. Each sum is then the same sequence of floating-
+   point operations whatever the decomposition, the number of ranks or the
+   local order of atoms: runs on 1 and N ranks agree bit for bit. The pair
+   terms are written so that the (b,a) term is exactly minus the (a,b) term.
+   Sorted once per neighbour list build.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::sort_neighbors()
+{
+  if (sorted_at == neighbor->lastcall) return;
+  sorted_at = neighbor->lastcall;
+  const tagint *tag = atom->tag;
+  double **x = atom->x;
+  auto before = [tag, x](int a, int b) {
+    if (tag[a] != tag[b]) return tag[a] < tag[b];
+    if (x[a][0] != x[b][0]) return x[a][0] < x[b][0];
+    if (x[a][1] != x[b][1]) return x[a][1] < x[b][1];
+    return x[a][2] < x[b][2];
+  };
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    std::sort(jlist, jlist + list->numneigh[i], before);
   }
 }
 
@@ -141,12 +176,19 @@ template <int VISC> void PairSPH3D::dispatch(int newton, int ev)
 
 void PairSPH3D::continuity()
 {
-  if (force->newton_pair) continuity_eval<1>();
-  else continuity_eval<0>();
-  if (force->newton_pair) comm->reverse_comm_pair(this);
+  if (ordered) {
+    sort_neighbors();
+    continuity_eval<2>();
+  } else if (force->newton_pair) {
+    continuity_eval<1>();
+    comm->reverse_comm_pair(this);
+  } else {
+    continuity_eval<0>();
+  }
 }
 
-template <int NEWTON_PAIR> void PairSPH3D::continuity_eval()
+// LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered)
+template <int LIST> void PairSPH3D::continuity_eval()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -178,7 +220,7 @@ template <int NEWTON_PAIR> void PairSPH3D::continuity_eval()
       const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
       const double urF = ((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * F;
       drhoi += mass[type[j]] * urF;                              // Eq. (7)
-      if (NEWTON_PAIR || j < nlocal) drho[j] += mi * urF;    // Eq. (7) / Eq. (13)
+      if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += mi * urF;    // Eq. (7) / Eq. (13)
     }
     drho[i] += drhoi;
   }
@@ -219,7 +261,7 @@ void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
+template <int LIST, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -263,14 +305,14 @@ template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval(
       const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       const double mj = mass[jtype];
 
-      double bracket = (pi + press[j]) * iri * inv_rho[j];    // Eq. (8), pressure
+      double bracket = (pi + press[j]) * (iri * inv_rho[j]);    // Eq. (8), pressure
       if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
         bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));
       const double fpair = -mi * mj * bracket * F;
       double fx = fpair * dx, fy = fpair * dy, fz = fpair * dz;
       if (VISC == VISC_MORRIS) {
         // Morris, Fox, Zhu (1997): m_b nu (rho_a+rho_b)/(rho_a rho_b) F r^2/(r^2+eta^2) u_ab
-        const double fv = mi * mj * nu_i[jtype] * (rhoi + rho[j]) * iri * inv_rho[j] * F * rsq / (rsq + eta2);
+        const double fv = mi * mj * nu_i[jtype] * (rhoi + rho[j]) * (iri * inv_rho[j]) * F * rsq / (rsq + eta2);
         fx += fv * (vxi - v[j][0]);
         fy += fv * (vyi - v[j][1]);
         fz += fv * (vzi - v[j][2]);
@@ -280,15 +322,22 @@ template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval(
       fyi += fy;
       fzi += fz;
       if (CONT) drhoi += mj * ur * F;    // Eq. (7)
-      if (NEWTON_PAIR || j < nlocal) {
+      if (LIST == 1 || (LIST == 0 && j < nlocal)) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
         if (CONT) drho[j] += mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
       }
       if (EVFLAG) {
-        if (VISC == VISC_MORRIS) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-        else ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, dx, dy, dz);
+        if (LIST == 2) {
+          // each pair is met from both sides: tally half
+          if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+          else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
+        } else if (VISC == VISC_MORRIS) {
+          ev_tally_xyz(i, j, nlocal, LIST, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+        } else {
+          ev_tally(i, j, nlocal, LIST, 0.0, 0.0, fpair, dx, dy, dz);
+        }
       }
     }
     f[i][0] += fxi;
@@ -329,7 +378,8 @@ void PairSPH3D::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E]
+   pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E] [summation fast|ordered]
+                      [background P]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -341,6 +391,8 @@ void PairSPH3D::settings(int narg, char **arg)
   kvisc_user = 0;
   eta = 0.1;
   viscosity_form = VISC_MONAGHAN;
+  ordered = 0;
+  background = 0.0;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -354,6 +406,15 @@ void PairSPH3D::settings(int narg, char **arg)
       if (form == "monaghan") viscosity_form = VISC_MONAGHAN;
       else if (form == "morris") viscosity_form = VISC_MORRIS;
       else error->all(FLERR, "pair_style sph3d: viscosity must be monaghan or morris, got '{}'", form);
+    } else if (key == "summation") {
+      const std::string how = arg[iarg + 1];
+      if (how == "fast") ordered = 0;
+      else if (how == "ordered") ordered = 1;
+      else error->all(FLERR, "pair_style sph3d: summation must be fast or ordered, got '{}'", how);
+    } else if (key == "background") {
+      background = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(background >= 0.0))
+        error->all(FLERR, "pair_style sph3d: background pressure must be >= 0, got {}", arg[iarg + 1]);
     } else if (key == "eta") {
       eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(eta > 0.0)) error->all(FLERR, "pair_style sph3d: eta must be > 0, got {}", arg[iarg + 1]);
@@ -410,7 +471,7 @@ void PairSPH3D::coeff(int narg, char **arg)
     c0[i] = c0_one;
     gamma[i] = gamma_one;
     nu[i] = nu_one;
-    eos[i].set(rho0_one, c0_one, gamma_one);
+    eos[i].set(rho0_one, c0_one, gamma_one, background);
     count++;
   }
   if (count == 0)
@@ -434,6 +495,8 @@ void PairSPH3D::init_style()
     error->all(FLERR, "pair_style sph3d needs the velocities of ghost particles: add 'comm_modify vel yes'");
 
   const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)    // settings may have changed after pair_coeff
+    if (kind[i] != UNSET) eos[i].set(rho0[i], c0[i], gamma[i], background);
   int nfluid = 0;
   for (int i = 1; i <= ntypes; i++) {
     if (kind[i] == UNSET)
@@ -467,7 +530,12 @@ void PairSPH3D::init_style()
   for (int i = 1; i <= ntypes; i++)
     if (kind[i] == FLUID && nu[i] > 0.0) any_viscosity = 1;
 
-  neighbor->request(this, instance_me);
+  const int irequest = neighbor->request(this, instance_me);
+  if (ordered) {
+    neighbor->requests[irequest]->half = 0;
+    neighbor->requests[irequest]->full = 1;
+  }
+  sorted_at = -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -566,6 +634,8 @@ void PairSPH3D::write_restart_settings(FILE *fp)
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&kvisc_user, sizeof(int), 1, fp);
   fwrite(&viscosity_form, sizeof(int), 1, fp);
+  fwrite(&ordered, sizeof(int), 1, fp);
+  fwrite(&background, sizeof(double), 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
@@ -576,12 +646,16 @@ void PairSPH3D::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &eta, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &kvisc_user, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &viscosity_form, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &ordered, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &background, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc_user, 1, MPI_INT, 0, world);
   MPI_Bcast(&viscosity_form, 1, MPI_INT, 0, world);
+  MPI_Bcast(&ordered, 1, MPI_INT, 0, world);
+  MPI_Bcast(&background, 1, MPI_DOUBLE, 0, world);
 }
 
 void PairSPH3D::write_restart(FILE *fp)
@@ -613,7 +687,7 @@ void PairSPH3D::read_restart(FILE *fp)
     MPI_Bcast(&c0[i], 1, MPI_DOUBLE, 0, world);
     MPI_Bcast(&gamma[i], 1, MPI_DOUBLE, 0, world);
     MPI_Bcast(&nu[i], 1, MPI_DOUBLE, 0, world);
-    if (kind[i] != UNSET) eos[i].set(rho0[i], c0[i], gamma[i]);
+    if (kind[i] != UNSET) eos[i].set(rho0[i], c0[i], gamma[i], background);
   }
 }
 

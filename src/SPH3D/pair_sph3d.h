@@ -49,6 +49,9 @@ class PairSPH3D : public Pair {
   double eta;        // eta/h, regularisation of r^2 in the viscous term
   int kvisc_user;    // 1 if K was given (else 4(d+2) at init)
   int viscosity_form;    // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
+  int ordered;           // 1: summation in atom-ID order over a full list (reproducible)
+  double background;     // background pressure added to the EOS
+  bigint sorted_at;      // neighbour build whose lists were last sorted
 
   int *kind;                       // per type: Kind
   double *rho0, *c0, *gamma, *nu;  // per type coefficients
@@ -65,8 +68,10 @@ class PairSPH3D : public Pair {
   void ensure_boundary_exclusions();
   void fill_unset_density();
   template <int VISC> void dispatch(int newton, int ev);
-  template <int NEWTON_PAIR, int EVFLAG, int VISC, int CONT> void eval();
-  template <int NEWTON_PAIR> void continuity_eval();
+  template <int EVFLAG, int VISC, int CONT> void dispatch_list(int mode);
+  template <int LIST, int EVFLAG, int VISC, int CONT> void eval();
+  template <int LIST> void continuity_eval();
+  void sort_neighbors();
 };
 
 }    // namespace LAMMPS_NS

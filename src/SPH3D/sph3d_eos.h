@@ -1,5 +1,8 @@
 /* SPH3D: the Monaghan equation of state, Eq. (2) of the paper,
-     p = B [ (rho/rho0)^gamma - 1 ],   B = rho0 c0^2 / gamma. */
+     p = B [ (rho/rho0)^gamma - 1 ] + p_b,   B = rho0 c0^2 / gamma,
+   with an optional background pressure p_b (0 in the paper; a positive p_b
+   keeps the pressure positive in confined flows, against the tensile
+   instability; Morris, Fox, Zhu 1997 used the equivalent of p_b = rho0 c0^2). */
 
 #ifndef SPH3D_EOS_H
 #define SPH3D_EOS_H
@@ -9,11 +12,12 @@
 namespace SPH3D {
 
 struct EOSMonaghan {
-  double rho0 = 0.0, B = 0.0, gamma = 0.0, inv_rho0 = 0.0;
+  double rho0 = 0.0, B = 0.0, gamma = 0.0, inv_rho0 = 0.0, pb = 0.0;
   int igamma = 0;    // gamma when it is a small integer (7 for water): a product, not pow()
 
-  void set(double rho0_, double c0, double gamma_)
+  void set(double rho0_, double c0, double gamma_, double pb_ = 0.0)
   {
+    pb = pb_;
     rho0 = rho0_;
     gamma = gamma_;
     inv_rho0 = 1.0 / rho0_;
@@ -31,7 +35,7 @@ struct EOSMonaghan {
     } else {
       sg = std::pow(s, gamma);
     }
-    return B * (sg - 1.0);
+    return B * (sg - 1.0) + pb;
   }
 };
 

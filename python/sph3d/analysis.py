@@ -1,0 +1,100 @@
+"""Reading LAMMPS dumps with MDAnalysis, and the analyses of the validation cases.
+
+Debian's MDAnalysis 2.4 reads id, type, positions, velocities and forces of a
+LAMMPS text dump (``format="LAMMPSDUMP"``), and translates positions so that the
+box starts at the origin; other columns (density, neighbour counts) it ignores.
+Those are written by LAMMPS itself as plain text tables (fix ave/time over
+probe groups) and read with numpy: see :func:`read_ave_time`.
+"""
+
+import warnings
+
+import numpy as np
+
+
+def universe(path):
+    """An MDAnalysis Universe over a LAMMPS dump with columns id type x y z [vx vy vz ...].
+    Units are left as LAMMPS wrote them (convert_units=False)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        import MDAnalysis as mda
+        return mda.Universe(str(path), format="LAMMPSDUMP", atom_style="id type x y z",
+                            convert_units=False)
+
+
+def velocity_profile(u, bin_width, frame=-1, axis=2, component=0, fluid_type="1", wall_type="2"):
+    """Binned velocity across a channel at one frame.
+
+    Heights along ``axis`` are measured from the lowest wall particle (type
+    ``wall_type``): MDAnalysis translates the box to the origin, but not the
+    particles relative to each other. Bins of ``bin_width`` are centred on
+    multiples of it (the lattice layers). Returns (bin centres, mean velocity
+    component, particle count) over fluid particles (type ``fluid_type``)."""
+    z, vel = particle_heights(u, frame, axis, fluid_type, wall_type)
+    v = vel[:, component]
+    idx = np.floor(z / bin_width + 0.5).astype(int)
+    nb = idx.max() + 1
+    count = np.bincount(idx, minlength=nb)
+    total = np.bincount(idx, weights=v, minlength=nb)
+    keep = count > 0
+    return np.arange(nb)[keep] * bin_width, total[keep] / count[keep], count[keep]
+
+
+def particle_heights(u, frame=-1, axis=2, fluid_type="1", wall_type="2"):
+    """(height above the lowest wall, velocity) of every fluid particle at a frame."""
+    u.trajectory[frame]
+    types = u.atoms.types
+    pos = u.atoms.positions[:, axis].astype(float)
+    z0 = pos[types == wall_type].min()
+    fl = types == fluid_type
+    return pos[fl] - z0, u.atoms.velocities[fl].astype(float)
+
+
+def error_norms(values, exact, scale):
+    """L2 (root mean square) and L-infinity errors relative to ``scale``."""
+    d = np.asarray(values) - np.asarray(exact)
+    return float(np.sqrt(np.mean(d * d)) / scale), float(np.max(np.abs(d)) / scale)
+
+
+def probe_series(u, ids, component=0):
+    """Time series of positions and one velocity component of the particles ``ids``:
+    arrays (frames, steps, positions[frame, probe, 3], velocity[frame, probe])."""
+    sel = u.select_atoms("id " + " ".join(str(i) for i in ids))
+    order = np.argsort(sel.ids)
+    steps, pos, vel = [], [], []
+    for ts in u.trajectory:
+        steps.append(ts.data.get("step", ts.frame) if hasattr(ts, "data") else ts.frame)
+        pos.append(sel.positions[order].copy())
+        vel.append(sel.velocities[order, component].copy())
+    return np.array(steps), np.array(pos), np.array(vel)
+
+
+def read_dump_exact(path, frame=-1):
+    """One frame of a LAMMPS text dump as float64 columns, sorted by id.
+
+    MDAnalysis stores positions and velocities in float32 (relative precision
+    6e-8). Checks of bit-for-bit agreement (the parallel check) need the values
+    as LAMMPS printed them (%.17g), so they read the text with numpy; all other
+    analyses use :func:`universe`."""
+    lines = open(path).read().splitlines()
+    heads = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
+    i0 = heads[frame]
+    n = int(lines[i0 - 5])
+    cols = lines[i0].split()[2:]
+    a = np.array([[float(x) for x in l.split()] for l in lines[i0 + 1:i0 + 1 + n]])
+    a = a[np.argsort(a[:, cols.index("id")])]
+    return {c: a[:, k] for k, c in enumerate(cols)}
+
+
+def read_ave_time(path):
+    """A fix ave/time file (scalar mode): (column names, array of rows)."""
+    names = None
+    rows = []
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("#"):
+                names = line[1:].split()
+                continue
+            if line.strip():
+                rows.append([float(x) for x in line.split()])
+    return names, np.array(rows)

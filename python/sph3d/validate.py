@@ -1,0 +1,317 @@
+"""Validation cases: each runs real decks with the stock lmp, compares with a
+reference and returns a JSON-ready summary; ``plot_*`` draws it as a PNG.
+
+    /usr/bin/python3 -m sph3d validate poiseuille --size quick --json p.json --plot p.png
+    /usr/bin/python3 -m sph3d validate parallel --size quick --json q.json --plot q.png
+"""
+
+import json
+import math
+import platform
+import re
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import analysis, reference
+from .run import EXAMPLES, run_deck
+
+# ---------------------------------------------------------------------------
+# the paper's channel (§6)
+
+H, UB = 2.0, 1.0
+POISEUILLE_SIZES = {
+    # resolutions H/dr of the convergence study, the transient check, and the
+    # viscosity: the paper's Re = 200 (nu = 0.01) for default and paper; the
+    # quick size runs the same channel at Re = 20 (nu = 0.1), which reaches its
+    # steady state in 10 times fewer steps (and is less noisy at coarse dr)
+    "quick": {"N": [8, 12, 16], "transient_N": 12, "nu": 0.1},
+    "default": {"N": [12, 24, 48], "transient_N": 24, "nu": 0.01},
+    "paper": {"N": [24, 48, 96], "transient_N": 48, "nu": 0.01},
+}
+FORMS = ("monaghan", "morris")
+
+
+def machine():
+    try:
+        cpu = next(l.split(":", 1)[1].strip() for l in subprocess.run(
+            ["lscpu"], capture_output=True, text=True).stdout.splitlines() if l.startswith("Model name"))
+    except Exception:
+        cpu = platform.processor() or "unknown"
+    import os
+    return {"cpu": cpu, "cores": os.cpu_count(), "date": time.strftime("%Y-%m-%d")}
+
+
+def _thermo(log):
+    lines = Path(log).read_text().splitlines()
+    rows = []
+    for i, l in enumerate(lines):
+        if l.split()[:2] == ["Step", "Time"]:
+            for r in lines[i + 1:]:
+                if r.startswith("Loop"):
+                    break
+                try:
+                    rows.append([float(x) for x in r.split()])
+                except ValueError:
+                    break
+    return np.array(rows)
+
+
+def _loop_time(log):
+    m = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                   Path(log).read_text())
+    t, p, s, n = m[-1]
+    return float(t), int(p), int(s), int(n)
+
+
+def poiseuille_steady(workdir, N, form, NU, nprocs=1, tend=None):
+    """Flow-rate-driven channel at H/dr = N: errors of the last profile. With the
+    bulk velocity held from the start, the slowest mode of the approach to the
+    parabola decays in about H^2/(80 nu): 0.1 H^2/nu leaves e^-8 of it."""
+    tend = tend or 0.1 * H * H / NU
+    wd = Path(workdir) / ("steady_%s_N%d" % (form, N))
+    res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=tend,
+                   variables={"N": N, "visc": form, "tend": tend, "dumpdt": tend / 10, "nu": NU})
+    u = analysis.universe(wd / "poiseuille.dump")
+    z, v = analysis.particle_heights(u, frame=-1)
+    exact = reference.poiseuille_steady(z, H, reference.poiseuille_force(UB, H, NU), NU)
+    umax = 1.5 * UB
+    l2, linf = analysis.error_norms(v[:, 0], exact, umax)
+    # how far from steady: change of the profile over the last tenth of the run
+    zp, vp = analysis.particle_heights(u, frame=-2)
+    change = float(np.sqrt(np.mean((vp[:, 0] - v[:, 0]) ** 2)) / umax)
+    th = _thermo(res["log"])
+    tail = th[int(0.8 * len(th)):]
+    F = float(np.mean(tail[:, 3]))
+    F_exact = reference.poiseuille_force(UB, H, NU)
+    zc, vc, _ = analysis.velocity_profile(u, H / N)
+    loop, procs, steps, natoms = _loop_time(res["log"])
+    return {"N": N, "form": form, "l2": l2, "linf": linf, "force": F, "force_exact": F_exact,
+            "force_error": F / F_exact - 1.0, "steady_change": change, "wall_s": res["wall_s"],
+            "loop_s": loop, "steps": steps, "particles": natoms, "ranks": procs,
+            "profile_z": zc.tolist(), "profile_u": vc.tolist()}
+
+
+def poiseuille_transient(workdir, N, form, NU, nprocs=1):
+    """Constant force from rest: L2 error against the series solution at
+    t = 0.1, 0.5, 1, 2 viscous times (H/pi)^2/nu."""
+    tv = reference.viscous_time(H, NU)
+    wd = Path(workdir) / ("transient_%s_N%d" % (form, N))
+    res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=2 * tv,
+                   variables={"N": N, "visc": form, "drive": "force", "tend": 2 * tv, "dumpdt": 0.1 * tv,
+                              "nu": NU})
+    u = analysis.universe(wd / "poiseuille.dump")
+    F = reference.poiseuille_force(UB, H, NU)
+    umax = 1.5 * UB
+    out = []
+    for k in (1, 5, 10, 20):
+        z, v = analysis.particle_heights(u, frame=k)
+        ex = reference.poiseuille_startup(z, k * 0.1 * tv, H, F, NU)
+        l2, linf = analysis.error_norms(v[:, 0], ex, umax)
+        zc, vc, _ = analysis.velocity_profile(u, H / N, frame=k)
+        out.append({"t_over_tv": 0.1 * k, "t": 0.1 * k * tv, "l2": l2, "linf": linf,
+                    "profile_z": zc.tolist(), "profile_u": vc.tolist()})
+    loop, procs, steps, natoms = _loop_time(res["log"])
+    return {"N": N, "form": form, "samples": out, "wall_s": res["wall_s"], "steps": steps,
+            "particles": natoms}
+
+
+def observed_order(Ns, errs):
+    """Least-squares slope of log(error) against log(dr) = -log(N)."""
+    x = -np.log(np.asarray(Ns, float))
+    y = np.log(np.asarray(errs, float))
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
+    cfg = POISEUILLE_SIZES[size]
+    forms = tuple(forms)
+    t0 = time.time()
+    NU = cfg["nu"]
+    steady = {f: [poiseuille_steady(workdir, N, f, NU, nprocs) for N in cfg["N"]] for f in forms}
+    transient = {f: poiseuille_transient(workdir, cfg["transient_N"], f, NU, nprocs) for f in forms}
+    summary = {}
+    for f in forms:
+        s = steady[f]
+        summary[f] = {
+            "l2": [r["l2"] for r in s], "linf": [r["linf"] for r in s],
+            "force_error": [r["force_error"] for r in s],
+            "observed_order_l2": observed_order(cfg["N"], [r["l2"] for r in s]),
+            "transient_l2": [x["l2"] for x in transient[f]["samples"]],
+        }
+    finest = steady[forms[0]][-1]
+    return {
+        "case": "poiseuille", "size": size, "ranks": nprocs, "machine": machine(),
+        "H": H, "nu": NU, "ub": UB, "Re": UB * H / NU, "resolutions": cfg["N"],
+        "transient_N": cfg["transient_N"], "viscous_time": reference.viscous_time(H, NU),
+        "particles": finest["particles"], "steps": finest["steps"],
+        "wall_s": time.time() - t0,
+        "forms": list(forms), "summary": summary, "steady": steady, "transient": transient,
+    }
+
+
+def plot_poiseuille(res, path):
+    NU = res["nu"]
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8.5))
+    zz = np.linspace(0, H, 201)
+    F = reference.poiseuille_force(UB, H, NU)
+    a = ax[0, 0]
+    a.plot(reference.poiseuille_steady(zz, H, F, NU), zz, "k-", label="analytic")
+    forms = res["forms"]
+    for f, mk in zip(forms, ("o", "s")):
+        r = res["steady"][f][-1]
+        a.plot(r["profile_u"], r["profile_z"], mk, mfc="none", label="SPH3D %s, H/dr=%d" % (f, r["N"]))
+    a.set_xlabel("u (m/s)"); a.set_ylabel("z (m)"); a.set_title("steady profile, flow-rate forcing"); a.legend(fontsize=8)
+    a = ax[0, 1]
+    tv = res["viscous_time"]
+    tf = "morris" if "morris" in forms else forms[0]
+    for k, s in enumerate(res["transient"][tf]["samples"]):
+        c = "C%d" % k
+        a.plot(reference.poiseuille_startup(zz, s["t"], H, F, NU), zz, "-", color=c)
+        a.plot(s["profile_u"], s["profile_z"], "o", mfc="none", color=c, label="t = %.1f t_v" % s["t_over_tv"])
+    a.set_xlabel("u (m/s)"); a.set_title("start-up (%s, H/dr=%d): series (lines)" % (tf, res["transient_N"]))
+    a.legend(fontsize=8)
+    a = ax[1, 0]
+    for f, mk in zip(forms, ("o", "s")):
+        Ns = [r["N"] for r in res["steady"][f]]
+        a.loglog(Ns, [r["l2"] for r in res["steady"][f]], mk + "-",
+                 label="%s, order %.2f" % (f, res["summary"][f]["observed_order_l2"]))
+    a.set_xlabel("H/dr"); a.set_ylabel("L2 error / u_max"); a.set_title("convergence"); a.legend(fontsize=8)
+    a = ax[1, 1]
+    for f, mk in zip(forms, ("o", "s")):
+        a.loglog([r["loop_s"] for r in res["steady"][f]], [r["l2"] for r in res["steady"][f]], mk + "-", label=f)
+        for r in res["steady"][f]:
+            a.annotate("%d" % r["N"], (r["loop_s"], r["l2"]), fontsize=7)
+    a.set_xlabel("run time (s, %d rank)" % res["ranks"]); a.set_ylabel("L2 error / u_max")
+    a.set_title("error against run time"); a.legend(fontsize=8)
+    fig.suptitle("SPH3D, 3-D channel Re = %g, %s, %s" % (res["Re"], res["machine"]["date"], res["machine"]["cpu"]),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------
+# the parallel check (§5.4)
+
+PARALLEL_SIZES = {"quick": {"dr": 0.02}, "default": {"dr": 0.01}, "paper": {"dr": 0.005}}
+
+
+def _probes(path):
+    names, a = analysis.read_ave_time(path)
+    return a
+
+
+def validate_parallel(size, workdir, nprocs=4):
+    """Serial against parallel (§5.4). Two summation modes of pair_style sph3d:
+    ``ordered`` (each particle sums its neighbours in atom-ID order: the same
+    floating-point operations on any number of ranks) must agree bit for bit;
+    ``fast`` (the default, half neighbour lists) agrees to round-off, which the
+    free-surface flow then amplifies: the step-by-step growth is reported.
+    Speed-ups are of the fast mode, 1 -> 2 ranks with and without fix balance."""
+    cfg = PARALLEL_SIZES[size]
+    deck = EXAMPLES / "parallel_check" / "in.parallel"
+    plan = [("fast", 1, "no"), ("fast", 2, "yes"), ("fast", 2, "no"),
+            ("ordered", 1, "no"), ("ordered", 2, "yes"), ("ordered", nprocs, "yes")]
+    runs = {}
+    t0 = time.time()
+    for mode, np_, bal in plan:
+        label = "%s_np%d_%s" % (mode, np_, "balance" if bal == "yes" else "static")
+        if label in runs:
+            continue
+        wd = Path(workdir) / label
+        r = run_deck(deck, wd, nprocs=np_, progress=False,
+                     variables={"dr": cfg["dr"], "balance": bal, "summation": mode})
+        loop, procs, steps, natoms = _loop_time(r["log"])
+        runs[label] = {"dir": wd, "mode": mode, "ranks": np_, "balance": bal, "loop_s": loop,
+                       "wall_s": r["wall_s"], "steps": steps, "particles": natoms}
+
+    def rel(a, b):
+        scale = np.max(np.abs(b))
+        return float(np.max(np.abs(a - b)) / scale) if scale > 0 else float(np.max(np.abs(a - b)))
+
+    def final_frame(d):
+        # full precision: MDAnalysis keeps float32, too coarse to show round-off
+        a = analysis.read_dump_exact(d / "parallel.dump")
+        return np.stack([a["x"], a["y"], a["z"]], 1), np.stack([a["vx"], a["vy"], a["vz"]], 1)
+
+    out = {}
+    for label, r in runs.items():
+        ref = runs["%s_np1_static" % r["mode"]]
+        if r is ref:
+            continue
+        p0, p = _probes(ref["dir"] / "parallel.probes"), _probes(r["dir"] / "parallel.probes")
+        f0, f = _probes(ref["dir"] / "parallel.field"), _probes(r["dir"] / "parallel.field")
+        x0, v0 = final_frame(ref["dir"])
+        x1, v1 = final_frame(r["dir"])
+        # probe columns: step, then (vx, vz, rho, neighbours) for each of 6 probes
+        col = lambda o: [1 + 4 * k + o for k in range(6)]  # noqa: E731
+        vel = col(0) + col(1)
+        probe = {"velocity": rel(p[:, vel], p0[:, vel]), "density": rel(p[:, col(2)], p0[:, col(2)]),
+                 "neighbours": rel(p[:, col(3)], p0[:, col(3)])}
+        growth = (np.max(np.abs(p[:, vel] - p0[:, vel]), axis=1) / np.max(np.abs(p0[:, vel]))).tolist()
+        out[label] = {
+            "mode": r["mode"], "ranks": r["ranks"], "balance": r["balance"], "probes": probe,
+            "field": {"position": rel(x1, x0), "velocity": rel(v1, v0),
+                      "density_sum": rel(f[:, 1], f0[:, 1]), "neighbour_sum": rel(f[:, 2], f0[:, 2])},
+            "growth_steps": p[:, 0].tolist(), "growth_velocity": growth, "loop_s": r["loop_s"],
+            "speedup": ref["loop_s"] / r["loop_s"],
+        }
+    ordered = [v for v in out.values() if v["mode"] == "ordered"]
+    fast = out["fast_np2_balance"]
+    return {"case": "parallel", "size": size, "ranks": nprocs, "machine": machine(),
+            "geometry": "2-D dam break extruded in y: tank 0.8 m long with walls at x = 0, 0.8 and z = 0, "
+                        "water column 0.2 m x 0.4 m at x = 0, periodic width 12 dr, "
+                        "wall + 3 fictitious layers",
+            "dr": cfg["dr"], "particles": runs["fast_np1_static"]["particles"],
+            "steps": runs["fast_np1_static"]["steps"], "wall_s": time.time() - t0,
+            # per-particle values; the field sums are reductions over ranks, whose
+            # order (and so last bits) depends on the decomposition
+            "ordered_largest_difference": max(max(max(v["probes"].values()), v["field"]["position"],
+                                                  v["field"]["velocity"]) for v in ordered),
+            "ordered_field_sum_difference": max(v["field"]["density_sum"] for v in ordered),
+            "fast_probe_difference": max(fast["probes"].values()),
+            "speedup_np2_balance": out["fast_np2_balance"]["speedup"],
+            "speedup_np2_static": out["fast_np2_static"]["speedup"],
+            "serial_loop_s": runs["fast_np1_static"]["loop_s"],
+            "oversubscribed": nprocs > (__import__("os").cpu_count() or 1), "runs": out}
+
+
+def plot_parallel(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for label, r in res["runs"].items():
+        g = np.maximum(np.array(r["growth_velocity"]), 1e-18)
+        ax[0].semilogy(r["growth_steps"], g, label="%s (0 shown as 1e-18)" % label if r["mode"] == "ordered"
+                       else label)
+    ax[0].set_xlabel("step"); ax[0].set_ylabel("max |u_N - u_1| / max |u_1| (probes)")
+    ax[0].set_title("serial vs parallel, probe velocities"); ax[0].legend(fontsize=7)
+    labels = [l for l in res["runs"] if res["runs"][l]["mode"] == "fast"]
+    ax[1].bar([l.replace("fast_", "") for l in labels], [res["runs"][l]["speedup"] for l in labels])
+    ax[1].set_ylabel("speed-up over 1 rank (loop time)")
+    ax[1].set_title("%d particles, %s cores" % (res["particles"], res["machine"]["cores"]))
+    fig.suptitle("SPH3D parallel check, %s, %s" % (res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+CASES = {"poiseuille": (validate_poiseuille, plot_poiseuille),
+         "parallel": (validate_parallel, plot_parallel)}
+
+
+def write_json(res, path):
+    def conv(o):
+        if isinstance(o, Path):
+            return str(o)
+        if isinstance(o, (np.floating, np.integer)):
+            return o.item()
+        raise TypeError(type(o))
+    Path(path).write_text(json.dumps(res, indent=1, default=conv))

@@ -1,0 +1,64 @@
+"""`python3 -m sph3d validate CASE --size quick`: the command line works end to
+end (real lmp runs, MDAnalysis on their dumps, JSON and PNG), and the quick
+figures meet stated bounds.
+
+Poiseuille, quick = the paper's channel at Re = 20, H/dr = 8, 12, 16 (measured
+2026-12-14 on this machine; bounds leave about 1.5x margin):
+  steady L2 error / u_max, monaghan: 1.18, 0.54, 0.33 % (order 1.8); morris: 1.39, 0.78, 0.57 % (1.3)
+  converged force vs 12 nu U_b/H^2: monaghan -4.7..-5.4 % (its lattice error), morris -2.1..-3.1 %
+  start-up L2 at 0.1, 0.5, 1, 2 t_v (H/dr = 12): monaghan up to 2.8 %, morris up to 1.5 %
+Parallel, quick (dr = 2 cm, 1000 steps): ordered summation agrees bit for bit on
+1, 2 and 4 ranks (per particle; sums over all particles reduced across ranks
+differ in the last bits); fast summation differs by round-off that the flow amplifies
+(about 1e-8 after 1000 steps)."""
+
+import json
+import subprocess
+
+import pytest
+
+from conftest import ROOT, env
+
+
+def validate(case, tmp_path, *extra):
+    j, p = tmp_path / (case + ".json"), tmp_path / (case + ".png")
+    r = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "validate", case, "--size", "quick",
+                        "--json", str(j), "--plot", str(p), "--workdir", str(tmp_path / "runs")] + list(extra),
+                       cwd=ROOT, env=env(), capture_output=True, text=True, timeout=1200)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert p.stat().st_size > 10000 and p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    res = json.loads(j.read_text())
+    for key in ("case", "size", "particles", "steps", "ranks", "wall_s"):
+        assert key in res, key
+    assert res["case"] == case and res["size"] == "quick"
+    return res, r.stderr
+
+
+def test_validate_poiseuille_quick(tmp_path):
+    res, log = validate("poiseuille", tmp_path)
+    assert "particle-steps/s" in log  # progress was shown
+    m, g = res["summary"]["monaghan"], res["summary"]["morris"]
+    assert res["Re"] == pytest.approx(20.0)
+    assert m["l2"][-1] < 0.005 and g["l2"][-1] < 0.009
+    assert m["l2"][0] > m["l2"][1] > m["l2"][2] and g["l2"][0] > g["l2"][1] > g["l2"][2]
+    assert m["observed_order_l2"] > 1.5 and g["observed_order_l2"] > 1.0
+    assert all(-0.09 < e < -0.03 for e in m["force_error"])    # the monaghan form's known bias
+    assert all(abs(e) < 0.05 for e in g["force_error"])
+    assert max(g["transient_l2"]) < 0.025 and max(m["transient_l2"]) < 0.04
+    for s in res["steady"]["morris"]:
+        assert s["steady_change"] < 1e-3  # the run reached its steady state
+
+
+def test_validate_parallel_quick(tmp_path):
+    res, _ = validate("parallel", tmp_path, "--np", "4")
+    assert res["ordered_largest_difference"] == 0.0
+    for label, r in res["runs"].items():
+        if r["mode"] == "ordered":
+            assert max(r["probes"].values()) == 0.0, label
+            assert r["field"]["position"] == r["field"]["velocity"] == r["field"]["neighbour_sum"] == 0.0, label
+            # a sum over all particles is reduced across ranks in another order: round-off only
+            assert r["field"]["density_sum"] < 1e-13, label
+    fast = res["runs"]["fast_np2_balance"]
+    assert 0.0 < fast["probes"]["velocity"] < 1e-4   # round-off, amplified, but far from O(1)
+    assert fast["growth_velocity"][1] < 1e-12        # it starts at round-off
+    assert res["oversubscribed"] is True
