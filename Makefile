@@ -3,6 +3,7 @@
 #   make demo    build, then run examples/collapse on all cores
 #   make test    build, then run the test suite
 #   make build   just the set-up and the library (build/libsph3d.so)
+#   make validate  the validation cases at their default size (long), into docs/validation
 
 PY        ?= /usr/bin/python3
 NP        ?= $(shell nproc)
@@ -12,7 +13,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo clean install
+.PHONY: all setup build test demo validate clean install
 
 all: build
 
@@ -34,6 +35,18 @@ demo: build
 	  lmp -in $(CURDIR)/examples/collapse/in.collapse -var edir $(CURDIR)/examples -var dr 0.01 -var tend 0.5 -log log.lammps \
 	  -var out collapse | grep -E "^ +[0-9]+ |^Step|Loop time"
 	@echo "demo: output in out/collapse (collapse.dump: id type x y z vx vy vz rho every 0.05 s; log.lammps)"
+
+# the validations at their default size (long: see docs/validation/README.md for
+# the measured run times); results go to docs/validation/
+VSIZE ?= default
+validate: build
+	mkdir -p docs/validation/poiseuille docs/validation/parallel
+	$(PY) -W ignore -m sph3d validate poiseuille --size $(VSIZE) --forms monaghan \
+	  --json docs/validation/poiseuille/$(VSIZE)_monaghan.json --plot docs/validation/poiseuille/$(VSIZE)_monaghan.png & \
+	$(PY) -W ignore -m sph3d validate poiseuille --size $(VSIZE) --forms morris \
+	  --json docs/validation/poiseuille/$(VSIZE)_morris.json --plot docs/validation/poiseuille/$(VSIZE)_morris.png; wait
+	$(PY) -W ignore -m sph3d validate parallel --size $(VSIZE) --np 4 \
+	  --json docs/validation/parallel/$(VSIZE).json --plot docs/validation/parallel/$(VSIZE).png
 
 install: build
 	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d
