@@ -19,8 +19,11 @@ def dw(q):
     return 0.0
 
 
-def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.1, form="monaghan"):
-    """Forces and density rates. Per-type arrays are indexed by type (1-based)."""
+def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.1, form="monaghan",
+           alpha=0.0, delta=0.0):
+    """Forces and density rates. Per-type arrays are indexed by type (1-based).
+    alpha: Monaghan (1992) artificial viscosity; delta: Molteni-Colagrossi (2009)
+    density diffusion between fluid particles."""
     n = len(x)
     p = np.array([rho0[t] * c0[t] ** 2 / gamma[t] * ((rho[i] / rho0[t]) ** gamma[t] - 1.0)
                   for i, t in enumerate(types)])                        # Eq. (2)
@@ -44,6 +47,10 @@ def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.
                 nu_ab = nu[ta] if fluid[ta] else nu[tb]
             ma, mb = mass[ta], mass[tb]
             press = (p[a] + p[b]) / (rho[a] * rho[b])
+            cbar = 0.5 * (c0[ta] + c0[tb])
+            if ur < 0:                                                   # approaching pairs only
+                mu = h * ur / (r * r + (eta * h) ** 2)
+                press += -alpha * cbar * mu / (0.5 * (rho[a] + rho[b]))  # Pi_ab
             if form == "monaghan":
                 visc = K * nu_ab / (rho[a] + rho[b]) * ur / (r * r + (eta * h) ** 2)
                 fa = -ma * mb * (press - visc) * F * rab                  # Eq. (8)
@@ -54,4 +61,8 @@ def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.
             f[b] -= fa
             drho[a] += mb * ur * F                                       # Eq. (7)
             drho[b] += ma * ur * F                                       # Eq. (7) / (13)
+            if fluid[ta] and fluid[tb] and delta > 0:
+                lap = 2 * F * r * r / (r * r + (eta * h) ** 2)           # Laplacian weight
+                drho[a] += delta * h * cbar * (rho[a] - rho[b]) * lap * mb / rho[b]
+                drho[b] += delta * h * cbar * (rho[b] - rho[a]) * lap * ma / rho[a]
     return f, drho

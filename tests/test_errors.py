@@ -36,6 +36,8 @@ CASES = [
     (dict(pair_style="pair_style sph3d 0.03 bogus 1"), "pair_style sph3d: unknown keyword 'bogus'"),
     (dict(pair_style="pair_style sph3d 0.03 summation random"), "summation must be fast or ordered, got 'random'"),
     (dict(pair_style="pair_style sph3d 0.03 background -1"), "background pressure must be >= 0, got -1"),
+    (dict(pair_style="pair_style sph3d 0.03 avisc -0.1"), "pair_style sph3d: avisc alpha must be >= 0, got -0.1"),
+    (dict(pair_style="pair_style sph3d 0.03 ddiff -1"), "pair_style sph3d: ddiff delta must be >= 0, got -1"),
     (dict(pair_style="pair_style sph3d 0.03 kvisc"), "pair_style sph3d: keyword 'kvisc' needs a value"),
     # pair_coeff arguments
     (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7"), "pair_coeff sph3d: kind fluid takes 7 arguments"),

@@ -29,7 +29,7 @@ CASES = {
 }
 
 
-def run_case(L, parts, form, with_fix, newton, summation="fast"):
+def run_case(L, parts, form, with_fix, newton, summation="fast", extra=""):
     cmds = f"""
 units si
 atom_style sph3d
@@ -45,7 +45,7 @@ create_box 4 box
         cmds += f"set atom {k} vx {v[0]} vy {v[1]} vz {v[2]} sph/rho {rho}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         cmds += f"mass {t} {m}\n"
-    cmds += f"pair_style sph3d {H} viscosity {form} summation {summation}\n"
+    cmds += f"pair_style sph3d {H} viscosity {form} summation {summation} {extra}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         extra = f" {nu}" if kind == "fluid" else ""
         cmds += f"pair_coeff {t} {t} {kind} {rho0} {c0} {g}{extra}\n"
@@ -82,3 +82,29 @@ def test_small_configurations(lammps_instance, case, form, with_fix, newton, sum
     if case == "four with wall pair":
         # the boundary particles' drho comes from fluid neighbours only
         assert dr[2] != 0.0 and dr[3] != 0.0
+
+
+@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("alpha,delta", [(0.05, 0.0), (0.0, 0.1), (0.05, 0.1)])
+@pytest.mark.parametrize("with_fix,summation", [(False, "fast"), (True, "fast"), (True, "ordered")])
+def test_stabilisation_terms(lammps_instance, case, alpha, delta, with_fix, summation):
+    """pair_style sph3d avisc/ddiff against the same reference with those terms."""
+    parts = CASES[case]
+    f, drho = run_case(lammps_instance, parts, "monaghan", with_fix, "on", summation,
+                       extra="avisc %g ddiff %g" % (alpha, delta))
+    x = np.array([p[1] for p in parts])
+    v = np.array([p[2] for p in parts])
+    rho = np.array([p[3] for p in parts])
+    types = [p[0] for p in parts]
+    per = lambda k: {t: TYPES[t][k] for t in TYPES}  # noqa: E731
+    fluid = {t: TYPES[t][0] == "fluid" for t in TYPES}
+    fr, dr = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H, alpha=alpha, delta=delta)
+    f0, d0 = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H)
+    # the options change the answer (so the comparison below tests them) ...
+    if alpha > 0:
+        assert np.max(np.abs(fr - f0)) > 1e-6 * np.max(np.abs(f0))
+    if delta > 0 and case != "four with wall pair":
+        assert np.max(np.abs(dr - d0)) > 1e-6 * np.max(np.abs(d0))
+    # ... and equal the reference to round-off
+    assert np.max(np.abs(f - fr)) <= 1e-12 * np.max(np.abs(fr))
+    assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))

@@ -42,11 +42,33 @@
 using namespace LAMMPS_NS;
 using SPH3D::KernelM5;
 
+/* ----------------------------------------------------------------------
+   density rates of one pair (a,b): Eq. (7), and with DD the density
+   diffusion of the delta-SPH family (Molteni & Colagrossi 2009),
+     drho_a/dt += delta h cbar sum_b 2 (rho_a - rho_b) F r^2/(r^2+eta^2) m_b/rho_b,
+   a Laplacian of rho (F = W'/r < 0); ddpref = 2 delta h cbar, 0 unless a and
+   b are both fluid. The (b,a) diffusion term is exactly minus g.
+------------------------------------------------------------------------- */
+
+template <int DD>
+static inline void density_rates(double ur, double F, double rsq, double eta2, double mi, double mj,
+                                 double rhoi, double rhoj, double ddpref, double &dri, double &drj)
+{
+  dri = mj * ur * F;    // Eq. (7)
+  drj = mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
+  if (DD) {
+    const double g = ddpref * (rhoi - rhoj) * F * rsq / (rsq + eta2);
+    dri += g * mj / rhoj;
+    drj -= g * mi / rhoi;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 PairSPH3D::PairSPH3D(LAMMPS *lmp) :
     Pair(lmp), h(0.0), kvisc(0.0), eta(0.1), kvisc_user(0), viscosity_form(VISC_MONAGHAN), kind(nullptr), rho0(nullptr),
     c0(nullptr), gamma(nullptr), nu(nullptr), eos(nullptr), kvisc_nu(nullptr), nu_pair(nullptr),
+    avisc_pref(nullptr), ddiff_pref(nullptr),
     any_viscosity(0),
     nmax(0), press(nullptr), inv_rho(nullptr)
 {
@@ -60,6 +82,7 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   ordered = 0;
   sorted_at = -1;
   background = 0.0;
+  avisc = ddiff = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -74,6 +97,8 @@ PairSPH3D::~PairSPH3D()
     memory->destroy(cutsq);
     memory->destroy(kvisc_nu);
     memory->destroy(nu_pair);
+    memory->destroy(avisc_pref);
+    memory->destroy(ddiff_pref);
     memory->destroy(kind);
     memory->destroy(rho0);
     memory->destroy(c0);
@@ -135,9 +160,21 @@ template <int VISC> void PairSPH3D::dispatch(int newton, int ev)
 
 template <int EVFLAG, int VISC, int CONT> void PairSPH3D::dispatch_list(int mode)
 {
-  if (mode == 2) eval<2, EVFLAG, VISC, CONT>();
-  else if (mode == 1) eval<1, EVFLAG, VISC, CONT>();
-  else eval<0, EVFLAG, VISC, CONT>();
+  // artificial viscosity and (when Eq. 7 is evaluated here) density diffusion
+  const int opts = (avisc > 0.0 ? OPT_AV : 0) | (CONT && ddiff > 0.0 ? OPT_DD : 0);
+  switch (opts) {
+    case OPT_AV | OPT_DD: dispatch_opts<EVFLAG, VISC, CONT, OPT_AV | OPT_DD>(mode); break;
+    case OPT_AV: dispatch_opts<EVFLAG, VISC, CONT, OPT_AV>(mode); break;
+    case OPT_DD: dispatch_opts<EVFLAG, VISC, CONT, OPT_DD>(mode); break;
+    default: dispatch_opts<EVFLAG, VISC, CONT, 0>(mode);
+  }
+}
+
+template <int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::dispatch_opts(int mode)
+{
+  if (mode == 2) eval<2, EVFLAG, VISC, CONT, OPTS>();
+  else if (mode == 1) eval<1, EVFLAG, VISC, CONT, OPTS>();
+  else eval<0, EVFLAG, VISC, CONT, OPTS>();
 }
 
 /* ----------------------------------------------------------------------
@@ -176,29 +213,32 @@ void PairSPH3D::sort_neighbors()
 
 void PairSPH3D::continuity()
 {
+  const int dd = ddiff > 0.0;
   if (ordered) {
     sort_neighbors();
-    continuity_eval<2>();
+    if (dd) continuity_eval<2, 1>(); else continuity_eval<2, 0>();
   } else if (force->newton_pair) {
-    continuity_eval<1>();
+    if (dd) continuity_eval<1, 1>(); else continuity_eval<1, 0>();
     comm->reverse_comm_pair(this);
   } else {
-    continuity_eval<0>();
+    if (dd) continuity_eval<0, 1>(); else continuity_eval<0, 0>();
   }
 }
 
 // LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered)
-template <int LIST> void PairSPH3D::continuity_eval()
+template <int LIST, int DD> void PairSPH3D::continuity_eval()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
   double *const drho = atom->drho;
   const int *const type = atom->type;
   const double *const mass = atom->mass;
+  const double *const rho = atom->rho;
   const int nlocal = atom->nlocal;
   const double inv_h = 1.0 / h;
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
+  const double eta2 = eta * eta * h * h;
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
@@ -208,7 +248,8 @@ template <int LIST> void PairSPH3D::continuity_eval()
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double mi = mass[type[i]];
+    const double mi = mass[type[i]], rhoi = rho[i];
+    const double *const dd_i = ddiff_pref[type[i]];
     double drhoi = 0.0;
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -218,9 +259,11 @@ template <int LIST> void PairSPH3D::continuity_eval()
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cut2) continue;
       const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
-      const double urF = ((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * F;
-      drhoi += mass[type[j]] * urF;                              // Eq. (7)
-      if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += mi * urF;    // Eq. (7) / Eq. (13)
+      const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
+      double dri, drj;
+      density_rates<DD>(ur, F, rsq, eta2, mi, mass[type[j]], rhoi, rho[j], dd_i[type[j]], dri, drj);
+      drhoi += dri;
+      if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
     }
     drho[i] += drhoi;
   }
@@ -261,7 +304,7 @@ void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
-template <int LIST, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
+template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::eval()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -290,6 +333,8 @@ template <int LIST, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
     const double mi = mass[itype], pi = press[i], iri = inv_rho[i], rhoi = rho[i];
     const double *const kvnu_i = kvisc_nu[itype];
     const double *const nu_i = nu_pair[itype];
+    const double *const av_i = avisc_pref[itype];
+    const double *const dd_i = ddiff_pref[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
     const int *const jlist = firstneigh[i];
@@ -308,6 +353,8 @@ template <int LIST, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
       double bracket = (pi + press[j]) * (iri * inv_rho[j]);    // Eq. (8), pressure
       if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
         bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));
+      if (OPTS & OPT_AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only
+        bracket -= av_i[jtype] * std::fmin(ur, 0.0) / ((rhoi + rho[j]) * (rsq + eta2));
       const double fpair = -mi * mj * bracket * F;
       double fx = fpair * dx, fy = fpair * dy, fz = fpair * dz;
       if (VISC == VISC_MORRIS) {
@@ -321,12 +368,14 @@ template <int LIST, int EVFLAG, int VISC, int CONT> void PairSPH3D::eval()
       fxi += fx;
       fyi += fy;
       fzi += fz;
-      if (CONT) drhoi += mj * ur * F;    // Eq. (7)
+      double dri = 0.0, drj = 0.0;
+      if (CONT) density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq, eta2, mi, mj, rhoi, rho[j], dd_i[jtype], dri, drj);
+      drhoi += dri;
       if (LIST == 1 || (LIST == 0 && j < nlocal)) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
-        if (CONT) drho[j] += mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
+        if (CONT) drho[j] += drj;
       }
       if (EVFLAG) {
         if (LIST == 2) {
@@ -357,6 +406,8 @@ void PairSPH3D::allocate()
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(kvisc_nu, n + 1, n + 1, "pair:sph3d:kvisc_nu");
   memory->create(nu_pair, n + 1, n + 1, "pair:sph3d:nu_pair");
+  memory->create(avisc_pref, n + 1, n + 1, "pair:sph3d:avisc_pref");
+  memory->create(ddiff_pref, n + 1, n + 1, "pair:sph3d:ddiff_pref");
   memory->create(kind, n + 1, "pair:sph3d:kind");
   memory->create(rho0, n + 1, "pair:sph3d:rho0");
   memory->create(c0, n + 1, "pair:sph3d:c0");
@@ -371,7 +422,7 @@ void PairSPH3D::allocate()
       // generic message, so every entry is marked and init_style() names the
       // type that has no pair_coeff instead.
       setflag[i][j] = 1;
-      kvisc_nu[i][j] = nu_pair[i][j] = 0.0;
+      kvisc_nu[i][j] = nu_pair[i][j] = avisc_pref[i][j] = ddiff_pref[i][j] = 0.0;
       cutsq[i][j] = 0.0;
     }
   }
@@ -379,7 +430,7 @@ void PairSPH3D::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E] [summation fast|ordered]
-                      [background P]
+                      [background P] [avisc alpha] [ddiff delta]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -393,6 +444,7 @@ void PairSPH3D::settings(int narg, char **arg)
   viscosity_form = VISC_MONAGHAN;
   ordered = 0;
   background = 0.0;
+  avisc = ddiff = 0.0;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -411,6 +463,12 @@ void PairSPH3D::settings(int narg, char **arg)
       if (how == "fast") ordered = 0;
       else if (how == "ordered") ordered = 1;
       else error->all(FLERR, "pair_style sph3d: summation must be fast or ordered, got '{}'", how);
+    } else if (key == "avisc") {
+      avisc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(avisc >= 0.0)) error->all(FLERR, "pair_style sph3d: avisc alpha must be >= 0, got {}", arg[iarg + 1]);
+    } else if (key == "ddiff") {
+      ddiff = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(ddiff >= 0.0)) error->all(FLERR, "pair_style sph3d: ddiff delta must be >= 0, got {}", arg[iarg + 1]);
     } else if (key == "background") {
       background = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(background >= 0.0))
@@ -621,6 +679,10 @@ double PairSPH3D::init_one(int i, int j)
   else if (kind[i] == FLUID) nu_ij = nu[i];
   else if (kind[j] == FLUID) nu_ij = nu[j];
   kvisc_nu[i][j] = kvisc_nu[j][i] = kvisc * nu_ij;
+  // 2 alpha cbar h (the 2 of 1/rhobar), and 2 delta h cbar between fluids only
+  const double cbar = 0.5 * (c0[i] + c0[j]);
+  avisc_pref[i][j] = avisc_pref[j][i] = 2.0 * avisc * cbar * h;
+  ddiff_pref[i][j] = ddiff_pref[j][i] = (kind[i] == FLUID && kind[j] == FLUID) ? 2.0 * ddiff * h * cbar : 0.0;
   nu_pair[i][j] = nu_pair[j][i] = nu_ij;
   return KernelM5::support * h;
 }
@@ -636,6 +698,8 @@ void PairSPH3D::write_restart_settings(FILE *fp)
   fwrite(&viscosity_form, sizeof(int), 1, fp);
   fwrite(&ordered, sizeof(int), 1, fp);
   fwrite(&background, sizeof(double), 1, fp);
+  fwrite(&avisc, sizeof(double), 1, fp);
+  fwrite(&ddiff, sizeof(double), 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
@@ -648,6 +712,8 @@ void PairSPH3D::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &viscosity_form, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &ordered, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &background, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &avisc, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &ddiff, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
@@ -656,6 +722,8 @@ void PairSPH3D::read_restart_settings(FILE *fp)
   MPI_Bcast(&viscosity_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&ordered, 1, MPI_INT, 0, world);
   MPI_Bcast(&background, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&avisc, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&ddiff, 1, MPI_DOUBLE, 0, world);
 }
 
 void PairSPH3D::write_restart(FILE *fp)

@@ -14,6 +14,7 @@ class PairSPH3D : public Pair {
  public:
   enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
   enum Viscosity { VISC_NONE = 0, VISC_MONAGHAN = 1, VISC_MORRIS = 2 };
+  enum Options { OPT_AV = 1, OPT_DD = 2 };    // artificial viscosity, density diffusion
 
   PairSPH3D(class LAMMPS *);
   ~PairSPH3D() override;
@@ -51,6 +52,7 @@ class PairSPH3D : public Pair {
   int viscosity_form;    // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
   int ordered;           // 1: summation in atom-ID order over a full list (reproducible)
   double background;     // background pressure added to the EOS
+  double avisc, ddiff;   // artificial viscosity alpha, density diffusion delta (0: off)
   bigint sorted_at;      // neighbour build whose lists were last sorted
 
   int *kind;                       // per type: Kind
@@ -58,6 +60,7 @@ class PairSPH3D : public Pair {
   SPH3D::EOSMonaghan *eos;         // per type EOS
   double **kvisc_nu;               // per type pair: K nu_ij
   double **nu_pair;                // per type pair: nu_ij
+  double **avisc_pref, **ddiff_pref;    // per type pair: 2 alpha cbar h, 2 delta h cbar (fluid-fluid)
   int any_viscosity;
 
   int nmax;
@@ -69,8 +72,9 @@ class PairSPH3D : public Pair {
   void fill_unset_density();
   template <int VISC> void dispatch(int newton, int ev);
   template <int EVFLAG, int VISC, int CONT> void dispatch_list(int mode);
-  template <int LIST, int EVFLAG, int VISC, int CONT> void eval();
-  template <int LIST> void continuity_eval();
+  template <int EVFLAG, int VISC, int CONT, int OPTS> void dispatch_opts(int mode);
+  template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void eval();
+  template <int LIST, int DD> void continuity_eval();
   void sort_neighbors();
 };
 
