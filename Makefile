@@ -1,6 +1,6 @@
 # SPH3D front door. Each target does the whole set-up on a fresh Debian 12
 # machine (Debian packages, the matching LAMMPS headers, the build).
-#   make demo    build, then run examples/collapse on all cores
+#   make demo    build, then the MARIN dam break (examples/dambreak) on all cores
 #   make test    build, then run the test suite
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
@@ -30,11 +30,9 @@ test: build
 	$(PY) -m pytest -ra tests
 
 demo: build
-	@mkdir -p out/collapse
-	cd out/collapse && mpirun -np $(NP) --oversubscribe --bind-to none \
-	  lmp -in $(CURDIR)/examples/collapse/in.collapse -var edir $(CURDIR)/examples -var dr 0.01 -var tend 0.5 -log log.lammps \
-	  -var out collapse | grep -E "^ +[0-9]+ |^Step|Loop time"
-	@echo "demo: output in out/collapse (collapse.dump: id type x y z vx vy vz rho every 0.05 s; log.lammps)"
+	@mkdir -p out/dambreak
+	$(PY) -W ignore -m sph3d validate dambreak --size default --np $(NP) --workdir out/dambreak \
+	  --json out/dambreak/summary.json --plot out/dambreak/heights.png
 
 # the validations at their default size (long: see docs/validation/README.md for
 # the measured run times); results go to docs/validation/

@@ -62,3 +62,20 @@ def test_validate_parallel_quick(tmp_path):
     assert 0.0 < fast["probes"]["velocity"] < 1e-4   # round-off, amplified, but far from O(1)
     assert fast["growth_velocity"][1] < 1e-12        # it starts at round-off
     assert res["oversubscribed"] is True
+
+
+def test_validate_dambreak_quick(tmp_path):
+    """MARIN dam break, quick = dr 8 cm, 0.6 s (11k particles, 1080 fluid).
+    Nothing lost or through a wall at any sampled time (every 0.01 s), no NaN.
+    Front arrival at H2 (first height above 2 cm): measured 0.368 s; the coarse
+    front is one particle thick, so it is late: 0.54 s at dr = 8 cm, 0.455 s at
+    6 cm, 0.42 s at 4 cm (2026-12-14) -- the bound 0.25 s only catches a broken
+    front (no arrival, or one through a wall)."""
+    res, _ = validate("dambreak", tmp_path, "--np", "2")
+    c = res["checks"]
+    assert c["fluid_count_min"] == c["fluid_count_max"] == res["fluid_particles"] == 1080
+    assert c["inside_walls_max"] == 0 and not c["nan"]
+    assert res["H2"]["arrival"] is not None
+    assert 0.0 < res["H2"]["arrival_error"] < 0.25
+    assert res["H4"]["rms_0_2.5"] < 0.03    # the reservoir level: measured 0.015 m over 0-0.6 s
+    assert len(res["files"]["snapshots"]) >= 2

@@ -315,3 +315,106 @@ def write_json(res, path):
             return o.item()
         raise TypeError(type(o))
     Path(path).write_text(json.dumps(res, indent=1, default=conv))
+
+
+# ---------------------------------------------------------------------------
+# the MARIN dam break with a box (§8)
+
+DAMBREAK_SIZES = {"quick": {"dr": 0.08, "tend": 0.6}, "default": {"dr": 0.04, "tend": 6.0},
+                  "paper": {"dr": 0.55 / 30, "tend": 6.0}}
+MARIN_CSV = EXAMPLES / "dambreak" / "marin_water_height_H2_H4.csv"
+
+
+def marin_heights():
+    """Measured H2, H4 (Kleefsman et al. 2005, as distributed by SPHERIC): t, H2, H4."""
+    a = np.loadtxt(MARIN_CSV, delimiter=",", comments="#", skiprows=4)
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def arrival_time(t, h, threshold=0.02):
+    i = np.argmax(h > threshold)
+    return float(t[i]) if h[i] > threshold else None
+
+
+def rms_window(ts, hs, te, he, t0, t1):
+    m = (ts >= t0) & (ts <= t1)
+    if m.sum() < 2:
+        return None
+    return float(np.sqrt(np.mean((hs[m] - np.interp(ts[m], te, he)) ** 2)))
+
+
+def best_lag(ts, hs, te, he, t0, t1, maxlag=1.0, step=0.005):
+    """The lag L (s) minimising the RMS of sim(t) - exp(t - L) over [t0, t1]:
+    positive when the simulation is late."""
+    m = (ts >= t0) & (ts <= t1)
+    if m.sum() < 10:
+        return None, None
+    lags = np.arange(-maxlag, maxlag + step / 2, step)
+    errs = [np.sqrt(np.mean((hs[m] - np.interp(ts[m] - L, te, he)) ** 2)) for L in lags]
+    k = int(np.argmin(errs))
+    return float(lags[k]), float(errs[k])
+
+
+def validate_dambreak(size, workdir, nprocs=2, extra=None):
+    cfg = DAMBREAK_SIZES[size]
+    wd = Path(workdir) / ("dambreak_%s" % size)
+    variables = {"dr": cfg["dr"], "tend": cfg["tend"], "snapshots": "yes"}
+    variables.update(extra or {})
+    res = run_deck(EXAMPLES / "dambreak" / "in.dambreak", wd, nprocs=nprocs, tend=cfg["tend"], variables=variables)
+    names, hts = analysis.read_ave_time(wd / "dambreak.heights")
+    _, prs = analysis.read_ave_time(wd / "dambreak.pressures")
+    _, chk = analysis.read_ave_time(wd / "dambreak.checks")
+    te, h2e, h4e = marin_heights()
+    ts = hts[:, 0]
+    out = {"case": "dambreak", "size": size, "dr": cfg["dr"], "ranks": nprocs, "machine": machine(),
+           "tend": float(ts[-1]), "wall_s": res["wall_s"], "steps": res["steps"], "options": variables}
+    loop, procs, steps, natoms = _loop_time(res["log"])
+    out.update({"particles": natoms, "fluid_particles": int(chk[0, 1]), "steps": steps, "loop_s": loop})
+    for name, col, he in (("H2", 2, h2e), ("H4", 4, h4e)):
+        hs = hts[:, col]
+        lag, lag_rms = best_lag(ts, hs, te, he, 2.5, 6.0)
+        out[name] = {"rms_0_2.5": rms_window(ts, hs, te, he, 0.0, 2.5),
+                     "rms_2.5_6": rms_window(ts, hs, te, he, 2.5, 6.0),
+                     "lag_2.5_6": lag, "rms_2.5_6_aligned": lag_rms}
+    out["H2"]["arrival"] = arrival_time(ts, hts[:, 2])
+    out["H2"]["arrival_measured"] = arrival_time(te, h2e)
+    out["H2"]["arrival_error"] = (None if out["H2"]["arrival"] is None
+                                  else out["H2"]["arrival"] - out["H2"]["arrival_measured"])
+    out["checks"] = {"fluid_count_min": int(chk[:, 1].min()), "fluid_count_max": int(chk[:, 1].max()),
+                     "inside_walls_max": int(chk[:, 2].max()), "above_roof_max": int(chk[:, 3].max()),
+                     "nan": bool(not np.all(np.isfinite(hts[:, 1:])) or not np.all(np.isfinite(prs[:, 1:])))}
+    out["files"] = {"heights": str(wd / "dambreak.heights"), "pressures": str(wd / "dambreak.pressures"),
+                    "checks": str(wd / "dambreak.checks"), "log": res["log"],
+                    "snapshots": sorted(str(p) for p in wd.glob("snap_*.png"))}
+    out["series"] = {"t": ts.tolist(), "H1": hts[:, 1].tolist(), "H2": hts[:, 2].tolist(),
+                     "H3": hts[:, 3].tolist(), "H4": hts[:, 4].tolist()}
+    return out
+
+
+def plot_dambreak(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    te, h2e, h4e = marin_heights()
+    s = res["series"]
+    fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for a, name, he in ((ax[0], "H4", h4e), (ax[1], "H2", h2e)):
+        a.plot(te, he, "k-", lw=1, label="experiment (MARIN)")
+        a.plot(s["t"], s[name], "C0-", lw=1.3, label="SPH3D, dr = %.3g m" % res["dr"])
+        r = res[name]
+        txt = "RMS 0-2.5 s: %s m" % ("%.3f" % r["rms_0_2.5"] if r["rms_0_2.5"] is not None else "-")
+        if r["rms_2.5_6"] is not None:
+            txt += ", 2.5-6 s: %.3f m, lag %+.2f s" % (r["rms_2.5_6"], r["lag_2.5_6"])
+        a.set_title("water height at %s   (%s)" % (name, txt), fontsize=9)
+        a.set_ylabel("height (m)")
+        a.set_xlim(0, max(6.0, res["tend"]) if res["tend"] > 1 else res["tend"] + 0.2)
+        a.legend(fontsize=8)
+    ax[1].set_xlabel("time (s)")
+    fig.suptitle("SPH3D, MARIN dam break with a box, %d particles, %s, %s" % (
+        res["particles"], res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+CASES["dambreak"] = (validate_dambreak, plot_dambreak)

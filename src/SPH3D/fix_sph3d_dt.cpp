@@ -70,7 +70,7 @@ int FixSPH3DDt::setmask()
 
 void FixSPH3DDt::init()
 {
-  pair = PairSPH3D::require(lmp, "sph3d/dt", groupbit, group->names[igroup]);
+  pair = PairSPH3D::require(lmp, "fix sph3d/dt", groupbit, group->names[igroup]);
   int dim;
   h = *(double *) pair->extract("h", dim);
   const int *kind = (const int *) pair->extract("kind", dim);

@@ -48,7 +48,7 @@ int FixSPH3DEuler::setmask()
 
 void FixSPH3DEuler::init()
 {
-  pair = PairSPH3D::require(lmp, "sph3d/euler");
+  pair = PairSPH3D::require(lmp, "fix sph3d/euler");
   if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
   dt = update->dt;
   pair->external_continuity = 1;    // Eq. (7) is evaluated here, before the forces

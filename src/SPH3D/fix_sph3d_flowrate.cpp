@@ -80,7 +80,7 @@ int FixSPH3DFlowrate::setmask()
 
 void FixSPH3DFlowrate::init()
 {
-  pair = PairSPH3D::require(lmp, "sph3d/flowrate", groupbit, group->names[igroup]);
+  pair = PairSPH3D::require(lmp, "fix sph3d/flowrate", groupbit, group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -13,8 +13,12 @@
 
 #include "fix_sph3d_sample.h"
 
+#include "comm.h"
+#include "compute.h"
 #include "error.h"
+#include "input.h"
 #include "modify.h"
+#include "variable.h"
 #include "output.h"
 #include "sph3d_timestep.h"
 #include "update.h"
@@ -29,7 +33,8 @@ using namespace FixConst;
 
 FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), interval(0.0), start(0.0), thermo_flag(0), has_dt_fix(0), dt_user(0.0),
-    shortened(0), sample_step(-1), last_sample_step(-1), restore_after(-1), nsamples(0), next_time(0.0)
+    shortened(0), sample_step(-1), last_sample_step(-1), restore_after(-1), nsamples(0), next_time(0.0),
+    fp(nullptr), last_written(-1.0e300)
 {
   if (narg < 4) error->all(FLERR, "fix sph3d/sample: expected fix ID group sph3d/sample T [keyword ...]");
   interval = utils::numeric(FLERR, arg[3], false, lmp);
@@ -48,15 +53,31 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
       else if (v == "no") thermo_flag = 0;
       else error->all(FLERR, "fix sph3d/sample: thermo must be yes or no, got '{}'", v);
       iarg += 2;
+    } else if (key == "file") {
+      if (iarg + 3 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'file' needs a name and values");
+      filename = arg[iarg + 1];
+      iarg += 2;
+      while (iarg < narg && (utils::strmatch(arg[iarg], "^c_") || utils::strmatch(arg[iarg], "^v_")))
+        values.emplace_back(arg[iarg++]);
+      if (values.empty())
+        error->all(FLERR, "fix sph3d/sample: 'file' needs values (c_ID, c_ID[i] or v_name)");
     } else if (key == "dump") {
       iarg++;
       while (iarg < narg && strcmp(arg[iarg], "start") != 0 && strcmp(arg[iarg], "thermo") != 0 &&
-             strcmp(arg[iarg], "dump") != 0)
+             strcmp(arg[iarg], "dump") != 0 && strcmp(arg[iarg], "file") != 0)
         dump_ids.emplace_back(arg[iarg++]);
       if (dump_ids.empty()) error->all(FLERR, "fix sph3d/sample: keyword 'dump' needs at least one dump ID");
     } else {
       error->all(FLERR, "fix sph3d/sample: unknown keyword '{}'", key);
     }
+  }
+  if (!filename.empty() && comm->me == 0) {
+    fp = fopen(filename.c_str(), "w");
+    if (!fp) error->one(FLERR, "fix sph3d/sample: cannot open file {}", filename);
+    fprintf(fp, "# fix %s sph3d/sample: values at the physical times %g + k %g\n# time", id, start, interval);
+    for (const auto &v : values) fprintf(fp, " %s", v.c_str());
+    fprintf(fp, "\n");
+    fflush(fp);
   }
   scalar_flag = 1;
   vector_flag = 1;
@@ -64,6 +85,61 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPH3DSample::~FixSPH3DSample()
+{
+  if (fp) fclose(fp);
+}
+
+/* ----------------------------------------------------------------------
+   one line of the time-series file: time and the values, now
+------------------------------------------------------------------------- */
+
+void FixSPH3DSample::write_values()
+{
+  if (values.empty()) return;
+  const double now = SPH3D::current_time(lmp);
+  if (now == last_written) return;
+  last_written = now;
+  std::vector<double> row;
+  for (const auto &name : values) {
+    if (name[0] == 'v') {
+      const int ivar = input->variable->find(name.c_str() + 2);
+      if (ivar < 0) error->all(FLERR, "fix sph3d/sample: no variable {}", name.substr(2));
+      row.push_back(input->variable->compute_equal(ivar));
+      continue;
+    }
+    std::string cid = name.substr(2);
+    int index = 0;
+    const size_t b = cid.find('[');
+    if (b != std::string::npos) {
+      index = utils::inumeric(FLERR, cid.substr(b + 1, cid.size() - b - 2).c_str(), false, lmp);
+      cid = cid.substr(0, b);
+    }
+    const int ic = modify->find_compute(cid);
+    if (ic < 0) error->all(FLERR, "fix sph3d/sample: no compute {}", cid);
+    Compute *c = modify->compute[ic];
+    if (index == 0 && c->scalar_flag) {
+      if (c->invoked_scalar != update->ntimestep) c->compute_scalar();
+      row.push_back(c->scalar);
+    } else if (c->vector_flag) {
+      if (c->invoked_vector != update->ntimestep) c->compute_vector();
+      if (index > c->size_vector) error->all(FLERR, "fix sph3d/sample: {} has no element {}", cid, index);
+      if (index) row.push_back(c->vector[index - 1]);
+      else for (int k = 0; k < c->size_vector; k++) row.push_back(c->vector[k]);
+    } else {
+      error->all(FLERR, "fix sph3d/sample: compute {} has no global scalar or vector", cid);
+    }
+  }
+  if (fp) {
+    fprintf(fp, "%.10g", now);
+    for (double x : row) fprintf(fp, " %.10g", x);
+    fprintf(fp, "\n");
+    fflush(fp);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -121,6 +197,7 @@ void FixSPH3DSample::setup(int /*vflag*/)
   last_sample_step = on ? update->ntimestep : -1;
   nsamples = on ? 1 : 0;
   restore.clear();
+  if (on) write_values();
   plan();
 }
 
@@ -132,6 +209,7 @@ void FixSPH3DSample::end_of_step()
   if (step == sample_step) {
     last_sample_step = step;
     nsamples++;
+    write_values();
   }
   // a dump moved forward for the last sample goes back to its own schedule
   // (Output::write advanced it from the sample step, which comes after this)

@@ -20,6 +20,7 @@ class FixSPH3DSample : public Fix {
   void setup(int) override;
   void end_of_step() override;
   double compute_scalar() override;
+  ~FixSPH3DSample() override;
   double compute_vector(int) override;
 
  protected:
@@ -37,6 +38,12 @@ class FixSPH3DSample : public Fix {
   bigint nsamples;
   double next_time;
   double next_sample_after(double t) const;
+  // optional time-series file: "time value ..." at every sample
+  std::string filename;
+  std::vector<std::string> values;    // c_ID, c_ID[i] or v_name
+  FILE *fp;
+  double last_written;    // time of the last line (a new run starting on a sample time repeats none)
+  void write_values();
   void plan();
 };
 

@@ -652,9 +652,9 @@ void PairSPH3D::fill_unset_density()
 PairSPH3D *PairSPH3D::require(LAMMPS *lmp, const char *fixstyle, int groupbit, const char *groupname)
 {
   PairSPH3D *pair = dynamic_cast<PairSPH3D *>(lmp->force->pair_match("^sph3d", 0));
-  if (!pair) lmp->error->all(FLERR, "fix {} requires pair_style sph3d", fixstyle);
+  if (!pair) lmp->error->all(FLERR, "{} requires pair_style sph3d", fixstyle);
   if (groupname && pair->count_fluid(groupbit) == 0)
-    lmp->error->all(FLERR, "fix {}: group {} has no fluid particle", fixstyle, groupname);
+    lmp->error->all(FLERR, "{}: group {} has no fluid particle", fixstyle, groupname);
   return pair;
 }
 

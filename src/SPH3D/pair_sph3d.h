@@ -38,6 +38,8 @@ class PairSPH3D : public Pair {
   // for the fixes of the package
   int is_fluid(int itype) const { return kind[itype] == FLUID; }
   bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
+  // EOS pressure of owned and ghost particles, from the last force computation
+  const double *particle_pressure() const { return press; }
   static PairSPH3D *require(class LAMMPS *, const char *fixstyle, int groupbit = 0,
                             const char *groupname = nullptr);
   void continuity();          // Eq. (7) alone into atom->drho (owned particles)

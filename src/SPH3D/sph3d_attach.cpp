@@ -19,6 +19,7 @@
 #include "version.h"
 
 #include "atom_vec_sph3d.h"
+#include "compute_sph3d_probe.h"
 #include "fix_sph3d_dt.h"
 #include "fix_sph3d_euler.h"
 #include "fix_sph3d_flowrate.h"
@@ -33,6 +34,7 @@ using namespace LAMMPS_NS;
 namespace {
 
 Pair *pair_sph3d_creator(LAMMPS *lmp) { return new PairSPH3D(lmp); }
+Compute *compute_probe_creator(LAMMPS *lmp, int narg, char **arg) { return new ComputeSPH3DProbe(lmp, narg, arg); }
 AtomVec *atom_sph3d_creator(LAMMPS *lmp) { return new AtomVecSPH3D(lmp); }
 template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
 
@@ -80,7 +82,8 @@ int sph3d_attach(void *handle)
   register_atom_style(lmp);
   (*lmp->force->pair_map)["sph3d"] = &pair_sph3d_creator;
   for (const FixEntry &e : fix_styles) (*lmp->modify->fix_map)[e.name] = e.creator;
-  return 2 + (int) (sizeof(fix_styles) / sizeof(fix_styles[0]));
+  (*lmp->modify->compute_map)["sph3d/probe"] = &compute_probe_creator;
+  return 3 + (int) (sizeof(fix_styles) / sizeof(fix_styles[0]));
 }
 
 /* entry point of `plugin load libsph3d.so` (LAMMPS with the PLUGIN package).
@@ -101,6 +104,12 @@ void lammpsplugin_init(void *handle, void *dlhandle, void *regfunc)
   plugin.name = "sph3d";
   plugin.info = "SPH3D weakly compressible SPH pair style";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_sph3d_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "sph3d/probe";
+  plugin.info = "SPH3D probes: free-surface heights and pressures";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_probe_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

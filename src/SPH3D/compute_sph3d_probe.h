@@ -1,0 +1,34 @@
+/* SPH3D: compute sph3d/probe -- free-surface heights along vertical lines and
+   pressures at points, interpolated from the fluid. See docs/compute_sph3d_probe.md. */
+
+#ifndef LMP_COMPUTE_SPH3D_PROBE_H
+#define LMP_COMPUTE_SPH3D_PROBE_H
+
+#include "compute.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeSPH3DProbe : public Compute {
+ public:
+  ComputeSPH3DProbe(class LAMMPS *, int, char **);
+  ~ComputeSPH3DProbe() override;
+  void init() override;
+  void compute_vector() override;
+
+ protected:
+  struct Probe {
+    int height;    // 1: height along the vertical line (x,y); 0: pressure at (x,y,z)
+    double x, y, z;
+  };
+  std::vector<Probe> probes;
+  double zlo, zhi, dz;    // search grid of the height probes
+  class PairSPH3D *pair;
+  void heights(std::vector<double> &out);
+  void pressures(std::vector<double> &out);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

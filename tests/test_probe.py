@@ -1,0 +1,74 @@
+"""compute sph3d/probe and fix sph3d/sample's file output on scenes with known
+answers (in-process LAMMPS, run 0: the state is exactly the one set).
+
+- height: a block of fluid on a lattice of spacing dr whose top layer is at z_t
+  occupies the volume up to z_t + dr/2; the kernel volume fraction crosses 1/2
+  there to within 0.05 dr (the kernel sum of a lattice is not exactly a
+  half-space; measured below 0.02 dr at two resolutions and two h/dr), and a
+  dry line reads 0;
+- pressure: with the hydrostatic density (the inverse of Eq. 2 for
+  p = rho0 g (d - z)) the Shepard-interpolated pressure at interior points equals
+  rho0 g (d - z) to 0.5 % of rho0 g d (a linear field, interpolated with the
+  kernel's symmetric weights; the free surface and the walls are 2.5 h away)."""
+
+import numpy as np
+import pytest
+
+G, RHO0, C0 = 9.81, 1000.0, 20.0
+
+
+def block(L, dr, hfac, depth, extra=""):
+    B = RHO0 * C0 ** 2 / 7
+    L.commands_string(f"""
+units si
+atom_style sph3d
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -0.5 1.5 -0.5 1.5 -0.5 1.5 units box
+create_box 1 box
+lattice sc {dr} origin 0.5 0.5 0.5
+region fl block 0 1 0 1 0 {depth} units box
+create_atoms 1 region fl
+mass 1 {RHO0 * dr ** 3}
+variable rhoh atom {RHO0}*(1+{RHO0}*{G}*({depth}-z)/{B})^(1/7)
+set group all sph/rho v_rhoh
+pair_style sph3d {hfac * dr}
+pair_coeff 1 1 fluid {RHO0} {C0} 7 1e-6
+compute pr all sph3d/probe height 0.5 0.5 height 0.37 0.61 height 1.3 0.5 pressure 0.5 0.5 0.2 &
+        pressure 0.43 0.52 0.3 pressure 0.6 0.4 0.15 zrange 0 1.2
+{extra}
+thermo_style custom step c_pr[1] c_pr[2] c_pr[3] c_pr[4] c_pr[5] c_pr[6]
+run 0
+""")
+    return [L.extract_compute("pr", 0, 1)[k] for k in range(6)]
+
+
+@pytest.mark.parametrize("dr,hfac", [(0.05, 1.2), (0.025, 1.2), (0.05, 1.5)])
+def test_height_and_pressure(lammps_instance, dr, hfac):
+    depth = 0.5
+    vals = block(lammps_instance, dr, hfac, depth)
+    ztop = (np.floor(depth / dr - 0.5) + 0.5) * dr      # top lattice layer (origin 0.5 dr)
+    for hgt in vals[:2]:
+        assert abs(hgt - (ztop + 0.5 * dr)) < 0.05 * dr, (hgt, ztop + 0.5 * dr)
+    assert vals[2] == 0.0                               # x = 1.3 is outside the block: dry
+    for p, z in zip(vals[3:], (0.2, 0.3, 0.15)):
+        assert abs(p - RHO0 * G * (depth - z)) < 0.005 * RHO0 * G * depth
+
+
+def test_sample_file(lammps_instance, tmp_path):
+    f = tmp_path / "probes.txt"
+    L = lammps_instance
+    block(L, 0.05, 1.2, 0.5, extra=f"fix 1 all sph3d/euler\nfix g all gravity {G} vector 0 0 -1\n"
+                                   f"timestep 1e-4\nvariable two equal 2.0\n"
+                                   f"fix s all sph3d/sample 0.0007 file {f} c_pr[1] c_pr[4] v_two")
+    L.command("run 30")
+    lines = f.read_text().splitlines()
+    assert lines[0].startswith("# fix s sph3d/sample") and lines[1].split() == ["#", "time", "c_pr[1]",
+                                                                               "c_pr[4]", "v_two"]
+    rows = np.array([[float(x) for x in l.split()] for l in lines[2:]])
+    # t = 0 (from run 0 and again from run 30: written once), then 0.0007 k up to 30 steps of 1e-4
+    assert np.allclose(rows[:, 0], 0.0007 * np.arange(len(rows)), atol=1e-12) and len(rows) == 5
+    assert np.all(rows[:, 3] == 2.0)
+    # the block is unconfined and starts to spread, so only the first sample is the hydrostatic value
+    assert np.all(np.abs(rows[:, 1] - 0.5) < 0.05 * 0.05) and abs(rows[0, 2] - RHO0 * G * 0.3) < 0.005 * RHO0 * G * 0.5
