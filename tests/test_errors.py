@@ -83,6 +83,17 @@ CASES = [
     (dict(extra="group w type 2\nfix 1 w sph3d/flowrate x 1"), "fix sph3d/flowrate: group w has no fluid particle"),
     (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/flowrate x 1"),
      "fix sph3d/flowrate requires pair_style sph3d"),
+    # probes
+    (dict(extra="compute p all sph3d/probe"), "compute sph3d/probe: give at least one 'height x y' or 'pressure x y z'"),
+    (dict(extra="compute p all sph3d/probe height 0.5"), "compute sph3d/probe: 'height' needs x y"),
+    (dict(extra="compute p all sph3d/probe pressure 0.5 0.5"), "compute sph3d/probe: 'pressure' needs x y z"),
+    (dict(extra="compute p all sph3d/probe height 0.5 0.5 zrange 1 0"), "compute sph3d/probe: zrange needs zlo < zhi"),
+    (dict(extra="compute p all sph3d/probe depth 0.5 0.5"), "compute sph3d/probe: unknown keyword 'depth'"),
+    (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *",
+          extra="compute p all sph3d/probe height 0.5 0.5\nthermo_style custom step c_p[1]"),
+     "compute sph3d/probe requires pair_style sph3d"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt"), "fix sph3d/sample: keyword 'file' needs a name and values"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt x"), "fix sph3d/sample: 'file' needs values"),
     # output at physical times
     (dict(extra="fix 1 all sph3d/sample"), "fix sph3d/sample: expected fix ID group sph3d/sample T"),
     (dict(extra="fix 1 all sph3d/sample 0"), "fix sph3d/sample: interval T must be > 0, got 0"),

@@ -104,7 +104,8 @@ def test_plugin_entry_point(lammps_instance):
     lib.lammpsplugin_init.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
     lib.lammpsplugin_init(lammps_instance.lmp, None, ctypes.cast(register, ctypes.c_void_p))
     names = {(s, n) for s, n, _, _ in seen}
-    assert {("pair", "sph3d"), ("fix", "sph3d/euler")} <= names
+    assert {("pair", "sph3d"), ("fix", "sph3d/euler"), ("fix", "sph3d/dt"), ("fix", "sph3d/flowrate"),
+            ("fix", "sph3d/sample"), ("compute", "sph3d/probe")} <= names
     assert all(v == lib.sph3d_lammps_version().decode() == "29 Sep 2021" for _, _, v, _ in seen)
     assert all(c for *_, c in seen)
     lammps_instance.command("atom_style sph3d")
