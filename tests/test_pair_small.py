@@ -61,6 +61,15 @@ create_box 4 box
     return f, drho
 
 
+def reference(parts, **kw):
+    """tests/sph_reference.forces for a case's particles and the TYPES table."""
+    per = lambda k: {t: TYPES[t][k] for t in TYPES}  # noqa: E731
+    fluid = {t: TYPES[t][0] == "fluid" for t in TYPES}
+    x, v = np.array([p[1] for p in parts]), np.array([p[2] for p in parts])
+    rho, types = np.array([p[3] for p in parts]), [p[0] for p in parts]
+    return forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H, **kw)
+
+
 @pytest.mark.parametrize("case", list(CASES))
 @pytest.mark.parametrize("form", ["monaghan", "morris"])
 @pytest.mark.parametrize("with_fix,newton,summation", [(False, "on", "fast"), (True, "on", "fast"),
@@ -69,13 +78,7 @@ create_box 4 box
 def test_small_configurations(lammps_instance, case, form, with_fix, newton, summation):
     parts = CASES[case]
     f, drho = run_case(lammps_instance, parts, form, with_fix, newton, summation)
-    x = np.array([p[1] for p in parts])
-    v = np.array([p[2] for p in parts])
-    rho = np.array([p[3] for p in parts])
-    types = [p[0] for p in parts]
-    per = lambda k: {t: TYPES[t][k] for t in TYPES}  # noqa: E731
-    fluid = {t: TYPES[t][0] == "fluid" for t in TYPES}
-    fr, dr = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H, form=form)
+    fr, dr = reference(parts, form=form)
     assert np.max(np.abs(fr)) > 0 and np.max(np.abs(dr)) > 0
     assert np.max(np.abs(f - fr)) <= 1e-12 * np.max(np.abs(fr))
     assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))
@@ -92,14 +95,8 @@ def test_stabilisation_terms(lammps_instance, case, alpha, delta, with_fix, summ
     parts = CASES[case]
     f, drho = run_case(lammps_instance, parts, "monaghan", with_fix, "on", summation,
                        extra="avisc %g ddiff %g" % (alpha, delta))
-    x = np.array([p[1] for p in parts])
-    v = np.array([p[2] for p in parts])
-    rho = np.array([p[3] for p in parts])
-    types = [p[0] for p in parts]
-    per = lambda k: {t: TYPES[t][k] for t in TYPES}  # noqa: E731
-    fluid = {t: TYPES[t][0] == "fluid" for t in TYPES}
-    fr, dr = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H, alpha=alpha, delta=delta)
-    f0, d0 = forces(x, v, rho, types, per(5), fluid, per(1), per(2), per(3), per(4), H)
+    fr, dr = reference(parts, alpha=alpha, delta=delta)
+    f0, d0 = reference(parts)
     # the options change the answer (so the comparison below tests them) ...
     if alpha > 0:
         assert np.max(np.abs(fr - f0)) > 1e-6 * np.max(np.abs(f0))
