@@ -19,7 +19,17 @@
    it, compute() evaluates Eq. (7) in the same loop as Eq. (8).
    Boundary (wall, fictitious) particles take part as particle b of fluid a and
    get drho from their fluid neighbours (Eq. 13); boundary-boundary pairs are
-   excluded from the neighbour lists and never computed. */
+   never listed nor computed.
+
+   Pair lists. With newton on (the default) and the default summation, the
+   style builds its own half list at each LAMMPS neighbour build
+   (build_own_list): only fluid particles are the first particle of a pair,
+   so the boundary particles (most of the particles of a tank) cost nothing in
+   the list build. continuity() stores W'(r)/r of every entry and the force
+   loop of the same step reuses it (the positions have not moved in between).
+   Otherwise (newton off, summation ordered, or exclusions of the user's that
+   involve fluid particles) it asks LAMMPS for a list, with the boundary pairs
+   excluded. docs/benchmarks/README.md has the measured gains. */
 
 #include "pair_sph3d.h"
 
@@ -32,9 +42,11 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "update.h"
 #include "sph3d_kernel.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -83,6 +95,16 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   sorted_at = -1;
   background = 0.0;
   avisc = ddiff = 0.0;
+  own_list = 0;
+  own_built = F_step = F_built = -1;
+  own_seconds = 0.0;
+  own_builds = 0;
+  npairs = 0;
+  // compute pair sph3d: pairs within the support in the last force computation,
+  // entries of the pair list, own-list builds, seconds spent building it
+  nextra = 4;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -90,6 +112,7 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
 PairSPH3D::~PairSPH3D()
 {
   if (copymode) return;
+  delete[] pvector;
   memory->destroy(press);
   memory->destroy(inv_rho);
   if (allocated) {
@@ -139,9 +162,163 @@ void PairSPH3D::compute(int eflag, int vflag)
 
   const int newton = force->newton_pair;
   const int visc = any_viscosity ? viscosity_form : VISC_NONE;
+  npairs = 0;
   if (visc == VISC_MONAGHAN) dispatch<VISC_MONAGHAN>(newton, evflag);
   else if (visc == VISC_MORRIS) dispatch<VISC_MORRIS>(newton, evflag);
   else dispatch<VISC_NONE>(newton, evflag);
+  const Lists L = lists();
+  bigint entries = 0;
+  for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
+  pvector[0] = (double) npairs;
+  pvector[1] = (double) entries;
+  pvector[2] = (double) own_builds;
+  pvector[3] = own_seconds;
+}
+
+/* ----------------------------------------------------------------------
+   the lists of the loops: SPH3D's own (rebuilt after each LAMMPS neighbour
+   build) or LAMMPS's
+------------------------------------------------------------------------- */
+
+PairSPH3D::Lists PairSPH3D::lists()
+{
+  if (own_list) {
+    if (own_built != neighbor->ncalls) build_own_list();
+    return {(int) own_ilist.size(), own_ilist.data(), own_numneigh.data(), own_firstneigh.data()};
+  }
+  return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
+/* ----------------------------------------------------------------------
+   the fluid-centred half list, newton on. Every owned and ghost particle is
+   binned into cells of about (2.5h + skin)/2; each owned fluid particle i
+   lists, within 2.5h + skin,
+     - every boundary particle (a fluid-boundary pair is listed only by the
+       rank that owns the fluid particle: boundary particles are never first),
+     - owned fluid j > i, and ghost fluid j above i (z, then y, then x larger:
+       LAMMPS's own rule for half lists with newton on),
+   so each pair of the system appears once on one rank, as in LAMMPS's half
+   lists; ghost forces and drho go back to their owners by reverse
+   communication.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::build_own_list()
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  own_built = neighbor->ncalls;
+  own_builds++;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const double rl = KernelM5::support * h + neighbor->skin;
+  const double rl2 = rl * rl;
+
+  own_ilist.clear();
+  const size_t reserve = own_j.size();
+  own_j.clear();
+  own_j.reserve(reserve);
+  own_numneigh.assign(nlocal, 0);
+  own_first.assign(nlocal, 0);
+  own_firstneigh.assign(nlocal, nullptr);
+  if (nall == 0) return;
+
+  double lo[3] = {x[0][0], x[0][1], x[0][2]}, hi[3] = {x[0][0], x[0][1], x[0][2]};
+  for (int i = 1; i < nall; i++)
+    for (int d = 0; d < 3; d++) {
+      lo[d] = std::min(lo[d], x[i][d]);
+      hi[d] = std::max(hi[d], x[i][d]);
+    }
+  // cells of rl/2, larger if the particles are so sparse that cells would outnumber them
+  double cell = 0.5 * rl;
+  int n[3];
+  for (;;) {
+    bigint ncell = 1;
+    for (int d = 0; d < 3; d++) {
+      n[d] = (int) ((hi[d] - lo[d]) / cell) + 1;
+      ncell *= n[d];
+    }
+    if (ncell <= 8 * (bigint) nall + 1000) break;
+    cell *= 1.5;
+  }
+  const double inv_cell = 1.0 / cell;
+  const int ncell = n[0] * n[1] * n[2];
+  auto coord = [&](double v, int d) { return std::min((int) ((v - lo[d]) * inv_cell), n[d] - 1); };
+
+  bin_of.resize(nall);
+  bin_start.assign(ncell + 1, 0);
+  for (int i = 0; i < nall; i++) {
+    const int c = (coord(x[i][2], 2) * n[1] + coord(x[i][1], 1)) * n[0] + coord(x[i][0], 0);
+    bin_of[i] = c;
+    bin_start[c + 1]++;
+  }
+  for (int c = 0; c < ncell; c++) bin_start[c + 1] += bin_start[c];
+  bin_count.assign(bin_start.begin(), bin_start.end() - 1);    // fill cursors
+  bin_atom.resize(nall);
+  bin_x.resize(3 * (size_t) nall);
+  bin_fluid.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    const int k = bin_count[bin_of[i]]++;
+    bin_atom[k] = i;
+    bin_x[3 * k] = x[i][0];
+    bin_x[3 * k + 1] = x[i][1];
+    bin_x[3 * k + 2] = x[i][2];
+    bin_fluid[k] = kind[type[i]] == FLUID;
+  }
+
+  // stencil: the cells that can hold a particle within rl of the cell's own
+  const int R = (int) std::ceil(rl * inv_cell);
+  std::vector<int> stencil;
+  for (int dz = -R; dz <= R; dz++)
+    for (int dy = -R; dy <= R; dy++)
+      for (int dx = -R; dx <= R; dx++) {
+        double d2 = 0.0;
+        for (int d : {dx, dy, dz}) {
+          const double g = std::max(std::abs(d) - 1, 0) * cell;
+          d2 += g * g;
+        }
+        if (d2 < rl2) {
+          stencil.push_back(dx);
+          stencil.push_back(dy);
+          stencil.push_back(dz);
+        }
+      }
+
+  for (int i = 0; i < nlocal; i++) {
+    if (kind[type[i]] != FLUID) continue;
+    own_ilist.push_back(i);
+    own_first[i] = (int) own_j.size();
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int c = bin_of[i];
+    const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+    for (size_t s3 = 0; s3 < stencil.size(); s3 += 3) {
+      const int X = cx + stencil[s3], Y = cy + stencil[s3 + 1], Z = cz + stencil[s3 + 2];
+      if (X < 0 || X >= n[0] || Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
+      const int c2 = (Z * n[1] + Y) * n[0] + X;
+      for (int k = bin_start[c2]; k < bin_start[c2 + 1]; k++) {
+        const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
+        if (dx * dx + dy * dy + dz * dz > rl2) continue;
+        const int j = bin_atom[k];
+        if (j == i) continue;
+        if (bin_fluid[k]) {
+          if (j < nlocal) {
+            if (j < i) continue;
+          } else {
+            if (dz > 0.0) continue;    // z_j < z_i
+            if (dz == 0.0) {
+              if (dy > 0.0) continue;
+              if (dy == 0.0 && dx > 0.0) continue;
+            }
+          }
+        }
+        own_j.push_back(j);
+      }
+    }
+    own_numneigh[i] = (int) own_j.size() - own_first[i];
+  }
+  for (const int i : own_ilist) own_firstneigh[i] = own_j.data() + own_first[i];
+  pair_F.resize(own_j.size());
+  own_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -149,7 +326,11 @@ void PairSPH3D::compute(int eflag, int vflag)
 template <int VISC> void PairSPH3D::dispatch(int newton, int ev)
 {
   if (ordered) sort_neighbors();
-  const int mode = ordered ? 2 : (newton ? 1 : 0);
+  int mode = ordered ? 2 : (newton ? 1 : 0);
+  // W'(r)/r from continuity() of this step, on the list of this build
+  if (mode == 1 && own_list && external_continuity && F_step == update->ntimestep &&
+      F_built == own_built && own_built == neighbor->ncalls)
+    mode = 3;
   if (external_continuity) {
     if (ev) dispatch_list<1, VISC, 0>(mode); else dispatch_list<0, VISC, 0>(mode);
   } else {
@@ -172,9 +353,11 @@ template <int EVFLAG, int VISC, int CONT> void PairSPH3D::dispatch_list(int mode
 
 template <int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::dispatch_opts(int mode)
 {
-  if (mode == 2) eval<2, EVFLAG, VISC, CONT, OPTS>();
-  else if (mode == 1) eval<1, EVFLAG, VISC, CONT, OPTS>();
-  else eval<0, EVFLAG, VISC, CONT, OPTS>();
+  const Lists L = lists();
+  if (mode == 3) eval<CONT ? 1 : 3, EVFLAG, VISC, CONT, OPTS>(L);    // mode 3 only when !CONT
+  else if (mode == 2) eval<2, EVFLAG, VISC, CONT, OPTS>(L);
+  else if (mode == 1) eval<1, EVFLAG, VISC, CONT, OPTS>(L);
+  else eval<0, EVFLAG, VISC, CONT, OPTS>(L);
 }
 
 /* ----------------------------------------------------------------------
@@ -189,8 +372,8 @@ template <int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::dispatch_opt
 
 void PairSPH3D::sort_neighbors()
 {
-  if (sorted_at == neighbor->lastcall) return;
-  sorted_at = neighbor->lastcall;
+  if (sorted_at == neighbor->ncalls) return;
+  sorted_at = neighbor->ncalls;
   const tagint *tag = atom->tag;
   double **x = atom->x;
   auto before = [tag, x](int a, int b) {
@@ -214,19 +397,27 @@ void PairSPH3D::sort_neighbors()
 void PairSPH3D::continuity()
 {
   const int dd = ddiff > 0.0;
+  const Lists L = lists();
   if (ordered) {
     sort_neighbors();
-    if (dd) continuity_eval<2, 1>(); else continuity_eval<2, 0>();
+    if (dd) continuity_eval<2, 1>(L); else continuity_eval<2, 0>(L);
   } else if (force->newton_pair) {
-    if (dd) continuity_eval<1, 1>(); else continuity_eval<1, 0>();
+    if (own_list) {    // also stores W'(r)/r for the force loop of this step
+      if (dd) continuity_eval<3, 1>(L); else continuity_eval<3, 0>(L);
+      F_step = update->ntimestep;
+      F_built = own_built;
+    } else {
+      if (dd) continuity_eval<1, 1>(L); else continuity_eval<1, 0>(L);
+    }
     comm->reverse_comm_pair(this);
   } else {
-    if (dd) continuity_eval<0, 1>(); else continuity_eval<0, 0>();
+    if (dd) continuity_eval<0, 1>(L); else continuity_eval<0, 0>(L);
   }
 }
 
-// LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered)
-template <int LIST, int DD> void PairSPH3D::continuity_eval()
+// LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered),
+// 3 SPH3D's own half list (newton on), storing W'(r)/r of each entry in pair_F
+template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -240,30 +431,33 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval()
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
   const double eta2 = eta * eta * h * h;
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  double *const Fstore = pair_F.data();
+  const int *const jbase = own_j.data();
+  for (int ii = 0; ii < L.inum; ii++) {
+    const int i = L.ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double mi = mass[type[i]], rhoi = rho[i];
     const double *const dd_i = ddiff_pref[type[i]];
     double drhoi = 0.0;
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int *const jlist = L.firstneigh[i];
+    const int jnum = L.numneigh[i];
+    double *const Fi = (LIST == 3) ? Fstore + (jlist - jbase) : nullptr;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cut2) continue;
+      if (rsq >= cut2) {
+        if (LIST == 3) Fi[jj] = 0.0;
+        continue;
+      }
       const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
+      if (LIST == 3) Fi[jj] = F;
       const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       double dri, drj;
       density_rates<DD>(ur, F, rsq, eta2, mi, mass[type[j]], rhoi, rho[j], dd_i[type[j]], dri, drj);
       drhoi += dri;
-      if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
+      if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) drho[j] += drj;
     }
     drho[i] += drhoi;
   }
@@ -304,7 +498,7 @@ void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
-template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::eval()
+template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::eval(const Lists &L)
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -320,13 +514,12 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;    // sigma_3/h^4
   const double eta2 = eta * eta * h * h;
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
+  const double *const Fcache = pair_F.data();
+  const int *const jbase = own_j.data();
+  bigint np = 0;
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < L.inum; ii++) {
+    const int i = L.ilist[ii];
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
@@ -337,16 +530,25 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
     const double *const dd_i = ddiff_pref[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int *const jlist = L.firstneigh[i];
+    const int jnum = L.numneigh[i];
+    const double *const Fi = (LIST == 3) ? Fcache + (jlist - jbase) : nullptr;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      double F;    // grad_a w_ab = F r_ab
+      if (LIST == 3) {    // from continuity(); 0 beyond the support (and at r = 0: no force)
+        F = Fi[jj];
+        if (F == 0.0) continue;
+      }
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cut2) continue;
+      if (LIST != 3) {
+        if (rsq >= cut2) continue;
+        F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
+      }
+      np++;
 
       const int jtype = type[j];
-      const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);    // grad_a w_ab = F r_ab
       const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       const double mj = mass[jtype];
 
@@ -354,7 +556,7 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
       if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
         bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));
       if (OPTS & OPT_AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only
-        bracket -= av_i[jtype] * std::fmin(ur, 0.0) / ((rhoi + rho[j]) * (rsq + eta2));
+        bracket -= av_i[jtype] * std::min(ur, 0.0) / ((rhoi + rho[j]) * (rsq + eta2));
       const double fpair = -mi * mj * bracket * F;
       double fx = fpair * dx, fy = fpair * dy, fz = fpair * dz;
       if (VISC == VISC_MORRIS) {
@@ -371,7 +573,7 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
       double dri = 0.0, drj = 0.0;
       if (CONT) density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq, eta2, mi, mj, rhoi, rho[j], dd_i[jtype], dri, drj);
       drhoi += dri;
-      if (LIST == 1 || (LIST == 0 && j < nlocal)) {
+      if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
@@ -383,9 +585,9 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
           if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
           else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
         } else if (VISC == VISC_MORRIS) {
-          ev_tally_xyz(i, j, nlocal, LIST, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+          ev_tally_xyz(i, j, nlocal, LIST != 0, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
         } else {
-          ev_tally(i, j, nlocal, LIST, 0.0, 0.0, fpair, dx, dy, dz);
+          ev_tally(i, j, nlocal, LIST != 0, 0.0, 0.0, fpair, dx, dy, dz);
         }
       }
     }
@@ -394,6 +596,7 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
     f[i][2] += fzi;
     if (CONT) drho[i] += drhoi;
   }
+  npairs += np;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -581,19 +784,38 @@ void PairSPH3D::init_style()
                  reach, prd[d], "xyz"[d]);
 
   external_continuity = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
-  ensure_boundary_exclusions();
+  own_list = !ordered && force->newton_pair && !foreign_exclusions();
+  own_built = F_step = F_built = -1;
+  if (!own_list) ensure_boundary_exclusions();
   fill_unset_density();
 
   any_viscosity = 0;
   for (int i = 1; i <= ntypes; i++)
     if (kind[i] == FLUID && nu[i] > 0.0) any_viscosity = 1;
 
-  const int irequest = neighbor->request(this, instance_me);
-  if (ordered) {
-    neighbor->requests[irequest]->half = 0;
-    neighbor->requests[irequest]->full = 1;
+  if (!own_list) {
+    const int irequest = neighbor->request(this, instance_me);
+    if (ordered) {
+      neighbor->requests[irequest]->half = 0;
+      neighbor->requests[irequest]->full = 1;
+    }
   }
   sorted_at = -1;
+}
+
+/* ----------------------------------------------------------------------
+   exclusions the own list would not honour: by group or molecule, or by type
+   for a pair that involves a fluid type (boundary-boundary pairs are never
+   listed anyway)
+------------------------------------------------------------------------- */
+
+int PairSPH3D::foreign_exclusions()
+{
+  if (!neighbor->exclude) return 0;
+  if (neighbor->nex_group || neighbor->nex_mol) return 1;
+  for (int m = 0; m < neighbor->nex_type; m++)
+    if (kind[neighbor->ex1_type[m]] == FLUID || kind[neighbor->ex2_type[m]] == FLUID) return 1;
+  return 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -779,5 +1001,10 @@ void *PairSPH3D::extract(const char *str, int &dim)
 
 double PairSPH3D::memory_usage()
 {
-  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+  double bytes = Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+  bytes += (own_ilist.capacity() + own_numneigh.capacity() + own_j.capacity() + own_first.capacity() +
+            bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) * sizeof(int);
+  bytes += own_firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity();
+  bytes += (bin_x.capacity() + pair_F.capacity()) * sizeof(double);
+  return bytes;
 }

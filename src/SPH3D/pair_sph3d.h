@@ -8,6 +8,8 @@
 #include "pair.h"
 #include "sph3d_eos.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairSPH3D : public Pair {
@@ -68,6 +70,28 @@ class PairSPH3D : public Pair {
   int nmax;
   double *press, *inv_rho;    // per particle (owned + ghost): p and 1/rho
 
+  // the pair lists the loops run over: LAMMPS's, or SPH3D's own (see build_own_list)
+  struct Lists {
+    int inum;
+    const int *ilist, *numneigh;
+    int *const *firstneigh;
+  };
+  Lists lists();
+  int own_list;                          // 1: SPH3D builds its fluid-centred half list
+  bigint own_built;                      // neighbor->ncalls at its last build
+  std::vector<int> own_ilist, own_numneigh, own_j, own_first;
+  std::vector<int *> own_firstneigh;
+  std::vector<int> bin_count, bin_start, bin_atom, bin_of;    // cell binning scratch
+  std::vector<double> bin_x;
+  std::vector<char> bin_fluid;
+  std::vector<double> pair_F;    // W'(r)/r of each entry of the own list, from continuity()
+  bigint F_step, F_built;        // timestep and build of pair_F (valid for compute() of that step)
+  bigint npairs;                 // pairs within the support in the last compute()
+  bigint own_builds;             // builds of the own list, and the seconds they took
+  double own_seconds;
+  void build_own_list();
+  int foreign_exclusions();
+
   void allocate();
   void particle_state();
   void ensure_boundary_exclusions();
@@ -75,8 +99,8 @@ class PairSPH3D : public Pair {
   template <int VISC> void dispatch(int newton, int ev);
   template <int EVFLAG, int VISC, int CONT> void dispatch_list(int mode);
   template <int EVFLAG, int VISC, int CONT, int OPTS> void dispatch_opts(int mode);
-  template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void eval();
-  template <int LIST, int DD> void continuity_eval();
+  template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void eval(const Lists &);
+  template <int LIST, int DD> void continuity_eval(const Lists &);
   void sort_neighbors();
 };
 

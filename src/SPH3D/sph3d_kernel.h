@@ -6,11 +6,15 @@
      W(r) = sigma_3 w(q) / h^3,    sigma_3 = 1/(20 pi)   (integral of W over R^3 = 1)
 
    The max() form evaluates every piece without branches: each bracket switches
-   itself off beyond its knot, and W, W', W'' are continuous at the knots. */
+   itself off beyond its knot, and W, W', W'' are continuous at the knots.
+   std::max, not std::fmax: without -ffast-math GCC calls libm's fmax through
+   the PLT for the latter (2.6 % of a dam-break step in the profile, see
+   docs/benchmarks/README.md); std::max compiles to one maxsd. */
 
 #ifndef SPH3D_KERNEL_H
 #define SPH3D_KERNEL_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace SPH3D {
@@ -22,21 +26,18 @@ struct KernelM5 {
   // dimensionless shape w(q) and its derivatives with respect to q
   static inline double w(double q)
   {
-    const double a = std::fmax(2.5 - q, 0.0), b = std::fmax(1.5 - q, 0.0),
-                 c = std::fmax(0.5 - q, 0.0);
+    const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
     const double a2 = a * a, b2 = b * b, c2 = c * c;
     return a2 * a2 - 5.0 * b2 * b2 + 10.0 * c2 * c2;
   }
   static inline double dw(double q)
   {
-    const double a = std::fmax(2.5 - q, 0.0), b = std::fmax(1.5 - q, 0.0),
-                 c = std::fmax(0.5 - q, 0.0);
+    const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
     return -4.0 * a * a * a + 20.0 * b * b * b - 40.0 * c * c * c;
   }
   static inline double d2w(double q)
   {
-    const double a = std::fmax(2.5 - q, 0.0), b = std::fmax(1.5 - q, 0.0),
-                 c = std::fmax(0.5 - q, 0.0);
+    const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
     return 12.0 * a * a - 60.0 * b * b + 120.0 * c * c;
   }
 
