@@ -98,3 +98,39 @@ def read_ave_time(path):
             if line.strip():
                 rows.append([float(x) for x in line.split()])
     return names, np.array(rows)
+
+
+def kernel_W(r, h):
+    """The M5 kernel W(r, h) of pair_style sph3d (numpy, vectorised)."""
+    q = np.asarray(r, dtype=float) / h
+    a = np.maximum(2.5 - q, 0.0)
+    b = np.maximum(1.5 - q, 0.0)
+    c = np.maximum(0.5 - q, 0.0)
+    return (a ** 4 - 5.0 * b ** 4 + 10.0 * c ** 4) / (20.0 * np.pi * h ** 3)
+
+
+def free_surface_height(pos, vol, x0, y0, h, zlo, zhi):
+    """Height of the free surface on the vertical line through (x0, y0) from
+    fluid particles (positions ``pos``, volumes m/rho ``vol``): the definition of
+    compute sph3d/probe's ``height`` (phi(z) = sum vol W >= 1/2, on a grid of
+    h/8 from zlo, refined linearly), for particle sets from any code (the
+    benchmarks apply it to LAMMPS's SPH package)."""
+    pos = np.asarray(pos, dtype=float)
+    vol = np.asarray(vol, dtype=float)
+    dz = h / 8.0
+    ngrid = int(np.ceil((zhi - zlo) / dz)) + 1
+    zg = zlo + dz * np.arange(ngrid)
+    rh2 = (pos[:, 0] - x0) ** 2 + (pos[:, 1] - y0) ** 2
+    near = rh2 < (2.5 * h) ** 2
+    if not near.any():
+        return 0.0
+    r = np.sqrt(rh2[near][:, None] + (zg[None, :] - pos[near, 2][:, None]) ** 2)
+    phi = (vol[near][:, None] * kernel_W(r, h)).sum(axis=0)
+    wet = np.nonzero(phi >= 0.5)[0]
+    if len(wet) == 0:
+        return 0.0
+    g = wet[-1]
+    height = zlo + g * dz
+    if g + 1 < ngrid:
+        height += dz * (phi[g] - 0.5) / (phi[g] - phi[g + 1])
+    return float(height)

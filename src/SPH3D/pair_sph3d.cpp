@@ -63,15 +63,16 @@ using SPH3D::KernelM5;
 ------------------------------------------------------------------------- */
 
 template <int DD>
-static inline void density_rates(double ur, double F, double rsq, double eta2, double mi, double mj,
-                                 double rhoi, double rhoj, double ddpref, double &dri, double &drj)
+static inline void density_rates(double ur, double F, double rsq_reg, double mi, double mj,
+                                 double rhoi, double rhoj, double irhoi, double irhoj, double ddpref,
+                                 double &dri, double &drj)
 {
   dri = mj * ur * F;    // Eq. (7)
   drj = mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
-  if (DD) {
-    const double g = ddpref * (rhoi - rhoj) * F * rsq / (rsq + eta2);
-    dri += g * mj / rhoj;
-    drj -= g * mi / rhoi;
+  if (DD) {    // rsq_reg = r^2/(r^2+eta^2)
+    const double g = ddpref * (rhoi - rhoj) * F * rsq_reg;
+    dri += g * mj * irhoj;
+    drj -= g * mi * irhoi;
   }
 }
 
@@ -135,9 +136,8 @@ PairSPH3D::~PairSPH3D()
    p and 1/rho of every owned and ghost particle, once per step (Eq. 2)
 ------------------------------------------------------------------------- */
 
-void PairSPH3D::particle_state()
+void PairSPH3D::grow_particle_arrays()
 {
-  const int nall = atom->nlocal + atom->nghost;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(press);
@@ -145,6 +145,12 @@ void PairSPH3D::particle_state()
     memory->create(press, nmax, "pair:sph3d:press");
     memory->create(inv_rho, nmax, "pair:sph3d:inv_rho");
   }
+}
+
+void PairSPH3D::particle_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  grow_particle_arrays();
   const double *rho = atom->rho;
   const int *type = atom->type;
   for (int i = 0; i < nall; i++) {
@@ -215,9 +221,6 @@ void PairSPH3D::build_own_list()
   const double rl2 = rl * rl;
 
   own_ilist.clear();
-  const size_t reserve = own_j.size();
-  own_j.clear();
-  own_j.reserve(reserve);
   own_numneigh.assign(nlocal, 0);
   own_first.assign(nlocal, 0);
   own_firstneigh.assign(nlocal, nullptr);
@@ -266,58 +269,61 @@ void PairSPH3D::build_own_list()
     bin_fluid[k] = kind[type[i]] == FLUID;
   }
 
-  // stencil: the cells that can hold a particle within rl of the cell's own
+  // stencil, by rows of cells along x (consecutive in memory): for each
+  // (dy, dz), the cells dx = -r..r that can hold a particle within rl of the
+  // cell's own
   const int R = (int) std::ceil(rl * inv_cell);
-  std::vector<int> stencil;
+  std::vector<int> rows;    // dy, dz, r
   for (int dz = -R; dz <= R; dz++)
-    for (int dy = -R; dy <= R; dy++)
-      for (int dx = -R; dx <= R; dx++) {
-        double d2 = 0.0;
-        for (int d : {dx, dy, dz}) {
-          const double g = std::max(std::abs(d) - 1, 0) * cell;
-          d2 += g * g;
-        }
-        if (d2 < rl2) {
-          stencil.push_back(dx);
-          stencil.push_back(dy);
-          stencil.push_back(dz);
-        }
+    for (int dy = -R; dy <= R; dy++) {
+      const double gy = std::max(std::abs(dy) - 1, 0) * cell, gz = std::max(std::abs(dz) - 1, 0) * cell;
+      int r = -1;
+      for (int dx = 0; dx <= R; dx++) {
+        const double gx = std::max(dx - 1, 0) * cell;
+        if (gx * gx + gy * gy + gz * gz < rl2) r = dx;
       }
+      if (r < 0) continue;
+      rows.push_back(dy);
+      rows.push_back(dz);
+      rows.push_back(r);
+    }
 
+  // candidates are tested without branches: every one is written at the end
+  // of the list and kept (the end advanced) only when it passes
+  size_t end = 0;
   for (int i = 0; i < nlocal; i++) {
     if (kind[type[i]] != FLUID) continue;
     own_ilist.push_back(i);
-    own_first[i] = (int) own_j.size();
+    own_first[i] = (int) end;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const int c = bin_of[i];
     const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
-    for (size_t s3 = 0; s3 < stencil.size(); s3 += 3) {
-      const int X = cx + stencil[s3], Y = cy + stencil[s3 + 1], Z = cz + stencil[s3 + 2];
-      if (X < 0 || X >= n[0] || Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
-      const int c2 = (Z * n[1] + Y) * n[0] + X;
-      for (int k = bin_start[c2]; k < bin_start[c2 + 1]; k++) {
+    for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
+      const int Y = cy + rows[s3], Z = cz + rows[s3 + 1];
+      if (Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
+      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
+      const int crow = (Z * n[1] + Y) * n[0];
+      const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
+      if (end + (k1 - k0) > own_j.size()) own_j.resize(2 * (end + (k1 - k0)) + 1024);
+      int *const out = own_j.data();
+      for (int k = k0; k < k1; k++) {
         const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
-        if (dx * dx + dy * dy + dz * dz > rl2) continue;
         const int j = bin_atom[k];
-        if (j == i) continue;
-        if (bin_fluid[k]) {
-          if (j < nlocal) {
-            if (j < i) continue;
-          } else {
-            if (dz > 0.0) continue;    // z_j < z_i
-            if (dz == 0.0) {
-              if (dy > 0.0) continue;
-              if (dy == 0.0 && dx > 0.0) continue;
-            }
-          }
-        }
-        own_j.push_back(j);
+        // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
+        const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+        const bool fluid_ok = (j < nlocal) ? (j > i) : above;
+        const bool keep = (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        out[end] = j;
+        end += keep;
       }
     }
-    own_numneigh[i] = (int) own_j.size() - own_first[i];
+    own_numneigh[i] = (int) end - own_first[i];
   }
   for (const int i : own_ilist) own_firstneigh[i] = own_j.data() + own_first[i];
-  pair_F.resize(own_j.size());
+  near_j.resize(end);
+  near_F.resize(end);
+  near_first.resize(own_ilist.size());
+  near_num.resize(own_ilist.size());
   own_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -397,6 +403,12 @@ void PairSPH3D::sort_neighbors()
 void PairSPH3D::continuity()
 {
   const int dd = ddiff > 0.0;
+  grow_particle_arrays();
+  if (dd) {    // 1/rho for the density diffusion (the pressures are not needed here)
+    const int nall = atom->nlocal + atom->nghost;
+    const double *const rho = atom->rho;
+    for (int i = 0; i < nall; i++) inv_rho[i] = 1.0 / rho[i];
+  }
   const Lists L = lists();
   if (ordered) {
     sort_neighbors();
@@ -416,7 +428,10 @@ void PairSPH3D::continuity()
 }
 
 // LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered),
-// 3 SPH3D's own half list (newton on), storing W'(r)/r of each entry in pair_F
+// 3 SPH3D's own half list (newton on), the pairs within the support written
+// with their W'(r)/r to near_j/near_F for the force loop of the step (a
+// branch-free loop over every entry, W'(r)/r being 0 beyond the support, was
+// measured 15 % slower: the entries beyond it are 30 %)
 template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
 {
   const double *const *const x = atom->x;
@@ -431,35 +446,45 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
   const double eta2 = eta * eta * h * h;
 
-  double *const Fstore = pair_F.data();
-  const int *const jbase = own_j.data();
+  int *const nj = near_j.data();
+  double *const nF = near_F.data();
+  int pos = 0;
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double mi = mass[type[i]], rhoi = rho[i];
+    const double mi = mass[type[i]], rhoi = rho[i], iri = inv_rho[i];
     const double *const dd_i = ddiff_pref[type[i]];
     double drhoi = 0.0;
     const int *const jlist = L.firstneigh[i];
     const int jnum = L.numneigh[i];
-    double *const Fi = (LIST == 3) ? Fstore + (jlist - jbase) : nullptr;
+    if (LIST == 3) near_first[ii] = pos;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cut2) {
-        if (LIST == 3) Fi[jj] = 0.0;
-        continue;
+      if (rsq >= cut2) continue;
+      double F, rsq_reg = 0.0;
+      if (DD) {    // 1/r and r^2/(r^2+eta^2) from one division: 1/(r (r^2+eta^2))
+        const double r = std::sqrt(rsq), e = rsq + eta2, inv = 1.0 / (r * e);
+        F = (r > 0.0) ? grad_pref * KernelM5::dw(r * inv_h) * (e * inv) : 0.0;
+        rsq_reg = rsq * r * inv;
+      } else {
+        F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
       }
-      const double F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
-      if (LIST == 3) Fi[jj] = F;
+      if (LIST == 3) {
+        nj[pos] = j;
+        nF[pos] = F;
+        pos++;
+      }
       const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       double dri, drj;
-      density_rates<DD>(ur, F, rsq, eta2, mi, mass[type[j]], rhoi, rho[j], dd_i[type[j]], dri, drj);
+      density_rates<DD>(ur, F, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, inv_rho[j], dd_i[type[j]], dri, drj);
       drhoi += dri;
       if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) drho[j] += drj;
     }
     drho[i] += drhoi;
+    if (LIST == 3) near_num[ii] = pos - near_first[ii];
   }
 }
 
@@ -514,8 +539,6 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;    // sigma_3/h^4
   const double eta2 = eta * eta * h * h;
 
-  const double *const Fcache = pair_F.data();
-  const int *const jbase = own_j.data();
   bigint np = 0;
 
   for (int ii = 0; ii < L.inum; ii++) {
@@ -530,16 +553,14 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
     const double *const dd_i = ddiff_pref[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
-    const int *const jlist = L.firstneigh[i];
-    const int jnum = L.numneigh[i];
-    const double *const Fi = (LIST == 3) ? Fcache + (jlist - jbase) : nullptr;
+    // LIST 3: the pairs within the support and their W'(r)/r, from continuity()
+    const int *const jlist = (LIST == 3) ? near_j.data() + near_first[ii] : L.firstneigh[i];
+    const double *const Fnear = (LIST == 3) ? near_F.data() + near_first[ii] : nullptr;
+    const int jnum = (LIST == 3) ? near_num[ii] : L.numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double F;    // grad_a w_ab = F r_ab
-      if (LIST == 3) {    // from continuity(); 0 beyond the support (and at r = 0: no force)
-        F = Fi[jj];
-        if (F == 0.0) continue;
-      }
+      if (LIST == 3) F = Fnear[jj];
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (LIST != 3) {
@@ -571,7 +592,9 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
       fyi += fy;
       fzi += fz;
       double dri = 0.0, drj = 0.0;
-      if (CONT) density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq, eta2, mi, mj, rhoi, rho[j], dd_i[jtype], dri, drj);
+      if (CONT)
+        density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq / (rsq + eta2), mi, mj, rhoi, rho[j], iri, inv_rho[j],
+                                             dd_i[jtype], dri, drj);
       drhoi += dri;
       if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) {
         f[j][0] -= fx;
@@ -1005,6 +1028,7 @@ double PairSPH3D::memory_usage()
   bytes += (own_ilist.capacity() + own_numneigh.capacity() + own_j.capacity() + own_first.capacity() +
             bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) * sizeof(int);
   bytes += own_firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity();
-  bytes += (bin_x.capacity() + pair_F.capacity()) * sizeof(double);
+  bytes += (near_j.capacity() + near_first.capacity() + near_num.capacity()) * sizeof(int);
+  bytes += (bin_x.capacity() + near_F.capacity()) * sizeof(double);
   return bytes;
 }

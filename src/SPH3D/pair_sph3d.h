@@ -84,8 +84,11 @@ class PairSPH3D : public Pair {
   std::vector<int> bin_count, bin_start, bin_atom, bin_of;    // cell binning scratch
   std::vector<double> bin_x;
   std::vector<char> bin_fluid;
-  std::vector<double> pair_F;    // W'(r)/r of each entry of the own list, from continuity()
-  bigint F_step, F_built;        // timestep and build of pair_F (valid for compute() of that step)
+  // from continuity(), for compute() of the same step: per fluid particle (ilist
+  // order) the pairs within the support and W'(r)/r of each
+  std::vector<int> near_j, near_first, near_num;
+  std::vector<double> near_F;
+  bigint F_step, F_built;    // timestep and build of near_* (valid for compute() of that step)
   bigint npairs;                 // pairs within the support in the last compute()
   bigint own_builds;             // builds of the own list, and the seconds they took
   double own_seconds;
@@ -94,6 +97,7 @@ class PairSPH3D : public Pair {
 
   void allocate();
   void particle_state();
+  void grow_particle_arrays();
   void ensure_boundary_exclusions();
   void fill_unset_density();
   template <int VISC> void dispatch(int newton, int ev);
