@@ -9,7 +9,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno: sqrt need not set errno, so that the pair loops vectorise
+# (bench/peer/build.sh compiles the peer with the same flags)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 
 # --- the installed LAMMPS library --------------------------------------------
 find_library(LAMMPS_LIBRARY NAMES lammps

@@ -5,7 +5,8 @@
 # stock Debian LAMMPS like SPH3D (bench/peer/peer_attach.cpp). Nothing of it is
 # committed: sources and library live in the cache ($SPH3D_CACHE or
 # ~/.cache/sph3d/peer-<version>). Same compiler and flags as SPH3D's own build
-# (CMakeLists.txt: -O3 -DNDEBUG). Prints the library's path last. Idempotent.
+# (CMakeLists.txt: -O3 -DNDEBUG -fno-math-errno). Prints the library's path last.
+# Idempotent (rebuilds when this script's flags or peer_attach.cpp change).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 hdr=$(bash "$here/../../tools/setup.sh")            # matching headers (and the tarball) in the cache
@@ -15,7 +16,8 @@ upstream=${srcver%-*}; upstream=${upstream#*:}
 dest="$cache/peer-$srcver"
 lib="$dest/libsphpeer.so"
 files="atom_vec_sph fix_sph fix_sph_stationary pair_sph_taitwater_morris"
-if [ ! -f "$lib" ] || [ "$here/peer_attach.cpp" -nt "$lib" ]; then
+flags="-std=c++11 -O3 -DNDEBUG -fno-math-errno -fPIC -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX"
+if [ ! -f "$lib" ] || [ "$here/peer_attach.cpp" -nt "$lib" ] || [ "$(cat "$dest/flags" 2>/dev/null)" != "$flags" ]; then
   tarball="$cache/lammps_${upstream}.orig.tar.xz"
   [ -f "$tarball" ] || { echo "peer: $tarball missing (tools/setup.sh fetches it)" >&2; exit 1; }
   mkdir -p "$dest/src"
@@ -28,16 +30,17 @@ if [ ! -f "$lib" ] || [ "$here/peer_attach.cpp" -nt "$lib" ]; then
   echo "peer: compiling LAMMPS's SPH package ($files) from $srcver" >&2
   objs=""; pids=""
   for f in $files; do
-    mpicxx -std=c++11 -O3 -DNDEBUG -fPIC -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX -I"$dest/src" -I"$hdr" \
+    mpicxx $flags -I"$dest/src" -I"$hdr" \
       -c "$dest/src/$f.cpp" -o "$dest/$f.o" &
     pids="$pids $!"; objs="$objs $dest/$f.o"
   done
-  mpicxx -std=c++11 -O3 -DNDEBUG -fPIC -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX -I"$dest/src" -I"$hdr" \
+  mpicxx $flags -I"$dest/src" -I"$hdr" \
     -c "$here/peer_attach.cpp" -o "$dest/peer_attach.o" &
   pids="$pids $!"
   for p in $pids; do wait "$p"; done
   # shellcheck disable=SC2086
   mpicxx -shared -o "$lib.tmp" $objs "$dest/peer_attach.o" -llammps
   mv "$lib.tmp" "$lib"
+  echo "$flags" > "$dest/flags"
 fi
 echo "$lib"

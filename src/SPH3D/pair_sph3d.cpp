@@ -427,6 +427,34 @@ void PairSPH3D::continuity()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the arithmetic of continuity_eval for the n pairs of one particle a, from
+   buffers (restrict parameters: GCC vectorises the loop only so):
+   W'(r)/r into F, the rates of a and of each b into dri, drj
+------------------------------------------------------------------------- */
+
+template <int DD>
+static void continuity_pairs(int n, const double *__restrict dx, const double *__restrict dy,
+                             const double *__restrict dz, const double *__restrict ur, const double *__restrict mj,
+                             const double *__restrict rhoj, const double *__restrict irhoj,
+                             const double *__restrict ddpref, double *__restrict F, double *__restrict dri,
+                             double *__restrict drj, double rmin2, double eta2, double inv_h, double grad_pref,
+                             double mi, double rhoi, double irhoi)
+{
+  for (int k = 0; k < n; k++) {
+    const double rsq = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
+    // 1/r and r^2/(r^2+eta^2) from one division, 1/(r (r^2+eta^2)). No
+    // branch: rmin2 = (1e-12 h)^2, below the last bit of r^2 for any pair
+    // not closer than 1e-4 h, keeps F finite for coincident particles, where
+    // every term F enters also carries r_ab = 0
+    const double r = std::sqrt(rsq + rmin2), e = rsq + eta2, inv = 1.0 / (r * e);
+    const double Fk = grad_pref * KernelM5::dw(r * inv_h) * (e * inv);
+    F[k] = Fk;
+    density_rates<DD>(ur[k], Fk, rsq * r * inv, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], dri[k],
+                      drj[k]);
+  }
+}
+
 // LIST: 0 half list newton off, 1 half list newton on, 2 full list (ordered),
 // 3 SPH3D's own half list (newton on), the pairs within the support written
 // with their W'(r)/r to near_j/near_F for the force loop of the step (a
@@ -434,57 +462,95 @@ void PairSPH3D::continuity()
 // measured 15 % slower: the entries beyond it are 30 %)
 template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
 {
-  const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
+  // LAMMPS's 2-d arrays are contiguous: x[j][d] = xa[3 j + d]
+  const double *const xa = atom->x[0];
+  const double *const va = atom->v[0];
   double *const drho = atom->drho;
   const int *const type = atom->type;
   const double *const mass = atom->mass;
   const double *const rho = atom->rho;
+  const double *const irho = inv_rho;
   const int nlocal = atom->nlocal;
   const double inv_h = 1.0 / h;
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
   const double eta2 = eta * eta * h * h;
 
+  const double rmin2 = 1.0e-24 * h * h;
   int *const nj = near_j.data();
   double *const nF = near_F.data();
   int pos = 0;
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double mi = mass[type[i]], rhoi = rho[i], iri = inv_rho[i];
+    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
+    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
+    const double mi = mass[type[i]], rhoi = rho[i], iri = irho[i];
     const double *const dd_i = ddiff_pref[type[i]];
     double drhoi = 0.0;
-    const int *const jlist = L.firstneigh[i];
-    const int jnum = L.numneigh[i];
-    if (LIST == 3) near_first[ii] = pos;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cut2) continue;
-      double F, rsq_reg = 0.0;
-      if (DD) {    // 1/r and r^2/(r^2+eta^2) from one division: 1/(r (r^2+eta^2))
-        const double r = std::sqrt(rsq), e = rsq + eta2, inv = 1.0 / (r * e);
-        F = (r > 0.0) ? grad_pref * KernelM5::dw(r * inv_h) * (e * inv) : 0.0;
-        rsq_reg = rsq * r * inv;
-      } else {
-        F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
-      }
-      if (LIST == 3) {
+    const int *jlist = L.firstneigh[i];
+    int jnum = L.numneigh[i];
+    if (LIST == 3) {
+      // pass 1, without branches: the entries within the support, into near_j
+      // (a branch on r < 2.5h mispredicts on a third of the entries)
+      near_first[ii] = pos;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj];
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
         nj[pos] = j;
-        nF[pos] = F;
-        pos++;
+        pos += (dx * dx + dy * dy + dz * dz < cut2);
       }
-      const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
-      double dri, drj;
-      density_rates<DD>(ur, F, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, inv_rho[j], dd_i[type[j]], dri, drj);
-      drhoi += dri;
-      if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) drho[j] += drj;
+      jlist = nj + near_first[ii];
+      jnum = near_num[ii] = pos - near_first[ii];
+    }
+    if (LIST == 3) {
+      // pass 2 in three loops, so that the arithmetic vectorises: gather the
+      // pair data, compute (no memory but the buffers), scatter
+      const int n = jnum;
+      if ((int) cbuf.size() < 10 * n) cbuf.resize(10 * n);
+      double *__restrict const bdx = cbuf.data(), *__restrict const bdy = bdx + n, *__restrict const bdz = bdy + n;
+      double *__restrict const bur = bdz + n, *__restrict const bmj = bur + n, *__restrict const brj = bmj + n;
+      double *__restrict const birj = brj + n, *__restrict const bdd = birj + n, *__restrict const bri = bdd + n;
+      double *__restrict const brj_out = bri + n;
+      double *__restrict const Fo = nF + near_first[ii];
+      for (int k = 0; k < n; k++) {
+        const int j = jlist[k];
+        bdx[k] = xi - xa[3 * j];
+        bdy[k] = yi - xa[3 * j + 1];
+        bdz[k] = zi - xa[3 * j + 2];
+        bur[k] = (vxi - va[3 * j]) * bdx[k] + (vyi - va[3 * j + 1]) * bdy[k] + (vzi - va[3 * j + 2]) * bdz[k];
+        bmj[k] = mass[type[j]];
+        brj[k] = rho[j];
+        birj[k] = irho[j];
+        bdd[k] = dd_i[type[j]];
+      }
+      continuity_pairs<DD>(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, Fo, bri, brj_out, rmin2, eta2, inv_h,
+                           grad_pref, mi, rhoi, iri);
+      for (int k = 0; k < n; k++) {
+        drho[jlist[k]] += brj_out[k];
+        drhoi += bri[k];
+      }
+    } else {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= cut2) continue;
+        double F, rsq_reg = 0.0;
+        if (DD) {    // 1/r and r^2/(r^2+eta^2) from one division: 1/(r (r^2+eta^2))
+          const double r = std::sqrt(rsq), e = rsq + eta2, inv = 1.0 / (r * e);
+          F = (r > 0.0) ? grad_pref * KernelM5::dw(r * inv_h) * (e * inv) : 0.0;
+          rsq_reg = rsq * r * inv;
+        } else {
+          F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
+        }
+        const double ur = (vxi - va[3 * j]) * dx + (vyi - va[3 * j + 1]) * dy + (vzi - va[3 * j + 2]) * dz;
+        double dri, drj;
+        density_rates<DD>(ur, F, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, irho[j], dd_i[type[j]], dri, drj);
+        drhoi += dri;
+        if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
+      }
     }
     drho[i] += drhoi;
-    if (LIST == 3) near_num[ii] = pos - near_first[ii];
   }
 }
 
@@ -523,16 +589,51 @@ void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the force of one pair (a,b) on a, Eq. (8) with the viscous form and the
+   artificial viscosity of the scene; F = W'(r)/r, d = r_ab, dv = u_ab.
+   Symmetric in (a,b) up to the sign of d and dv, bit for bit.
+------------------------------------------------------------------------- */
+
+template <int VISC, int AV>
+static inline void pair_force(double dx, double dy, double dz, double dvx, double dvy, double dvz, double F,
+                              double mi, double mj, double pi, double pj, double iri, double irj, double rhoi,
+                              double rhoj, double kvnu, double nuij, double avp, double eta2, double &fx, double &fy,
+                              double &fz, double &fpair)
+{
+  const double rsq = dx * dx + dy * dy + dz * dz;
+  const double ur = dvx * dx + dvy * dy + dvz * dz;
+  double bracket = (pi + pj) * (iri * irj);    // Eq. (8), pressure
+  if (VISC == PairSPH3D::VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
+    bracket -= kvnu * ur / ((rhoi + rhoj) * (rsq + eta2));
+  if (AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only: min(u.r, 0), exactly
+    bracket -= avp * (0.5 * (ur - std::fabs(ur))) / ((rhoi + rhoj) * (rsq + eta2));
+  fpair = -mi * mj * bracket * F;
+  fx = fpair * dx;
+  fy = fpair * dy;
+  fz = fpair * dz;
+  if (VISC == PairSPH3D::VISC_MORRIS) {
+    // Morris, Fox, Zhu (1997): m_b nu (rho_a+rho_b)/(rho_a rho_b) F r^2/(r^2+eta^2) u_ab
+    const double fv = mi * mj * nuij * (rhoi + rhoj) * (iri * irj) * F * rsq / (rsq + eta2);
+    fx += fv * dvx;
+    fy += fv * dvy;
+    fz += fv * dvz;
+  }
+}
+
 template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::eval(const Lists &L)
 {
-  const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
-  double *const *const f = atom->f;
+  const double *const xa = atom->x[0];    // LAMMPS's 2-d arrays are contiguous
+  const double *const va = atom->v[0];
+  double *const fa = atom->f[0];
   const double *const rho = atom->rho;
   double *const drho = atom->drho;
   const int *const type = atom->type;
   const double *const mass = atom->mass;
+  const double *const prs = press;
+  const double *const irho = inv_rho;
   const int nlocal = atom->nlocal;
+  constexpr int AV = (OPTS & OPT_AV) != 0;
 
   const double inv_h = 1.0 / h;
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
@@ -544,79 +645,73 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double mi = mass[itype], pi = press[i], iri = inv_rho[i], rhoi = rho[i];
+    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
+    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
+    const double mi = mass[itype], pi = prs[i], iri = irho[i], rhoi = rho[i];
     const double *const kvnu_i = kvisc_nu[itype];
     const double *const nu_i = nu_pair[itype];
     const double *const av_i = avisc_pref[itype];
     const double *const dd_i = ddiff_pref[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
-    // LIST 3: the pairs within the support and their W'(r)/r, from continuity()
-    const int *const jlist = (LIST == 3) ? near_j.data() + near_first[ii] : L.firstneigh[i];
-    const double *const Fnear = (LIST == 3) ? near_F.data() + near_first[ii] : nullptr;
-    const int jnum = (LIST == 3) ? near_num[ii] : L.numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double F;    // grad_a w_ab = F r_ab
-      if (LIST == 3) F = Fnear[jj];
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (LIST != 3) {
-        if (rsq >= cut2) continue;
-        F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
-      }
-      np++;
-
-      const int jtype = type[j];
-      const double ur = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
-      const double mj = mass[jtype];
-
-      double bracket = (pi + press[j]) * (iri * inv_rho[j]);    // Eq. (8), pressure
-      if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
-        bracket -= kvnu_i[jtype] * ur / ((rhoi + rho[j]) * (rsq + eta2));
-      if (OPTS & OPT_AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only
-        bracket -= av_i[jtype] * std::min(ur, 0.0) / ((rhoi + rho[j]) * (rsq + eta2));
-      const double fpair = -mi * mj * bracket * F;
-      double fx = fpair * dx, fy = fpair * dy, fz = fpair * dz;
-      if (VISC == VISC_MORRIS) {
-        // Morris, Fox, Zhu (1997): m_b nu (rho_a+rho_b)/(rho_a rho_b) F r^2/(r^2+eta^2) u_ab
-        const double fv = mi * mj * nu_i[jtype] * (rhoi + rho[j]) * (iri * inv_rho[j]) * F * rsq / (rsq + eta2);
-        fx += fv * (vxi - v[j][0]);
-        fy += fv * (vyi - v[j][1]);
-        fz += fv * (vzi - v[j][2]);
-      }
-
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      double dri = 0.0, drj = 0.0;
-      if (CONT)
-        density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq / (rsq + eta2), mi, mj, rhoi, rho[j], iri, inv_rho[j],
-                                             dd_i[jtype], dri, drj);
-      drhoi += dri;
-      if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        if (CONT) drho[j] += drj;
-      }
-      if (EVFLAG) {
-        if (LIST == 2) {
-          // each pair is met from both sides: tally half
-          if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-          else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
-        } else if (VISC == VISC_MORRIS) {
-          ev_tally_xyz(i, j, nlocal, LIST != 0, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    {
+      // LIST 3: the pairs within the support and their W'(r)/r, from continuity()
+      // (a buffered, vectorised form of this loop, as in continuity_eval, was
+      // measured 50 % slower: the force loop has little arithmetic per gathered value)
+      const int *const jlist = (LIST == 3) ? near_j.data() + near_first[ii] : L.firstneigh[i];
+      const double *const Fnear = (LIST == 3) ? near_F.data() + near_first[ii] : nullptr;
+      const int jnum = (LIST == 3) ? near_num[ii] : L.numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        double F;    // grad_a w_ab = F r_ab
+        if (LIST == 3) {
+          F = Fnear[jj];
         } else {
-          ev_tally(i, j, nlocal, LIST != 0, 0.0, 0.0, fpair, dx, dy, dz);
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          if (rsq >= cut2) continue;
+          F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
+        }
+        np++;
+        const int jtype = type[j];
+        const double dvx = vxi - va[3 * j], dvy = vyi - va[3 * j + 1], dvz = vzi - va[3 * j + 2];
+        const double mj = mass[jtype];
+        double fx, fy, fz, fpair;
+        pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, F, mi, mj, pi, prs[j], iri, irho[j], rhoi, rho[j],
+                             kvnu_i[jtype], nu_i[jtype], av_i[jtype], eta2, fx, fy, fz, fpair);
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        if (CONT) {
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          const double ur = dvx * dx + dvy * dy + dvz * dz;
+          double dri, drj;
+          density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq / (rsq + eta2), mi, mj, rhoi, rho[j], iri, irho[j],
+                                               dd_i[jtype], dri, drj);
+          drhoi += dri;
+          if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
+        }
+        if (LIST == 1 || LIST == 3 || (LIST == 0 && j < nlocal)) {
+          fa[3 * j] -= fx;
+          fa[3 * j + 1] -= fy;
+          fa[3 * j + 2] -= fz;
+        }
+        if (EVFLAG) {
+          if (LIST == 2) {
+            // each pair is met from both sides: tally half
+            if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+            else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
+          } else if (VISC == VISC_MORRIS) {
+            ev_tally_xyz(i, j, nlocal, LIST != 0, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+          } else {
+            ev_tally(i, j, nlocal, LIST != 0, 0.0, 0.0, fpair, dx, dy, dz);
+          }
         }
       }
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
+    fa[3 * i] += fxi;
+    fa[3 * i + 1] += fyi;
+    fa[3 * i + 2] += fzi;
     if (CONT) drho[i] += drhoi;
   }
   npairs += np;

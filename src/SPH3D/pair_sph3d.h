@@ -88,6 +88,7 @@ class PairSPH3D : public Pair {
   // order) the pairs within the support and W'(r)/r of each
   std::vector<int> near_j, near_first, near_num;
   std::vector<double> near_F;
+  std::vector<double> cbuf;    // per-particle pair buffers of the vectorised loops
   bigint F_step, F_built;    // timestep and build of near_* (valid for compute() of that step)
   bigint npairs;                 // pairs within the support in the last compute()
   bigint own_builds;             // builds of the own list, and the seconds they took
