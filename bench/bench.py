@@ -69,24 +69,26 @@ SIZES = {
 # running lmp and reading its log
 
 def lmp_version():
+    """The LAMMPS version SPH3D was built against (sph3d_attach refuses any other)."""
     try:
-        out = subprocess.run(["lmp", "-h"], capture_output=True, text=True, timeout=60).stdout
-        m = re.search(r"LAMMPS \(([^)]*)\)", out)
-        return m.group(1) if m else "unknown"
+        from sph3d._library import load_library
+        return load_library().sph3d_lammps_version().decode()
     except Exception:
         return "unknown"
 
 
 def compiler_flags():
-    """The flags of SPH3D's build (CMakeCache) and of the peer (bench/peer/build.sh)."""
-    flags = {"sph3d": "unknown", "peer": "-std=c++11 -O3 -DNDEBUG -fPIC (bench/peer/build.sh)"}
-    cache = ROOT / "build" / "CMakeCache.txt"
-    if cache.is_file():
-        txt = cache.read_text()
-        rel = re.search(r"CMAKE_CXX_FLAGS_RELEASE:\w+=(.*)", txt)
-        comp = re.search(r"CMAKE_CXX_COMPILER:\w+=(.*)", txt)
-        flags["sph3d"] = "%s %s (CMake Release, -std=c++11)" % (comp.group(1) if comp else "c++",
-                                                               rel.group(1) if rel else "")
+    """The flags of SPH3D's build (CMake's flags.make) and of the peer (bench/peer/build.sh)."""
+    flags = {"sph3d": "unknown", "peer": "unknown"}
+    fm = ROOT / "build" / "CMakeFiles" / "sph3d.dir" / "flags.make"
+    if fm.is_file():
+        m = re.search(r"^CXX_FLAGS = (.*)$", fm.read_text(), re.M)
+        flags["sph3d"] = m.group(1).strip() if m else "unknown"
+    try:
+        lib = Path(peer.library_path())
+        flags["peer"] = (lib.parent / "flags").read_text().strip()
+    except Exception:
+        pass
     try:
         flags["compiler"] = subprocess.run(["c++", "--version"], capture_output=True,
                                            text=True).stdout.splitlines()[0]
@@ -342,7 +344,7 @@ def part_skin(cfg, work, out):
                      "timers": w["timers"], "steps": w["steps"]})
     best = min(rows, key=lambda r: r["step_ms"])
     return write(out, "skin", {"what": "SPH3D dam-break window (dr = %g m, 1 rank) against the neighbour skin "
-                                       "(in units of h; the decks use 0.3)" % st["dr"],
+                                       "(in units of h; the decks use 0.5)" % st["dr"],
                                "runs": rows, "best_skin_h": best["skin_h"]})
 
 
