@@ -4,6 +4,8 @@
 #   make test    build, then run the test suite
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
+#   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
+#                (about 25 min here); make bench PARTS="peer scaling" runs some parts only
 
 PY        ?= /usr/bin/python3
 NP        ?= $(shell nproc)
@@ -13,7 +15,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo validate clean install
+.PHONY: all setup build test demo validate bench clean install
 
 all: build
 
@@ -45,6 +47,10 @@ validate: build
 	  --json docs/validation/poiseuille/$(VSIZE)_morris.json --plot docs/validation/poiseuille/$(VSIZE)_morris.png; wait
 	$(PY) -W ignore -m sph3d validate parallel --size $(VSIZE) --np 4 \
 	  --json docs/validation/parallel/$(VSIZE).json --plot docs/validation/parallel/$(VSIZE).png
+
+PARTS ?= all
+bench: build
+	$(PY) -W ignore bench/bench.py $(PARTS)
 
 install: build
 	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d

@@ -135,10 +135,13 @@ def parse_loop(log):
     t, p, s, n = m[-1]
     tail = log[log.rindex("Loop time of"):]
     timers = {}
-    for sec in ("Pair", "Neigh", "Comm", "Output", "Modify", "Other"):
+    for sec in ("Pair", "Neigh", "Comm", "Output", "Modify"):    # the average over ranks
         mm = re.search(r"^%s\s*\|\s*(\S+)\s*\|\s*(\S+)" % sec, tail, re.M)
         if mm:
-            timers[sec] = float(mm.group(2)) if sec != "Other" else float(mm.group(1))
+            timers[sec] = float(mm.group(2))
+    mm = re.search(r"^Other\s*\|\s*\|\s*(\S+)", tail, re.M)
+    if mm:
+        timers["Other"] = float(mm.group(1))
     head = log[:log.rindex("Loop time of")]
     rows, cols = [], None
     for line in head.splitlines()[::-1]:
@@ -246,7 +249,7 @@ def window(code, st, wd, steps, nprocs=1, balance="none", **extra):
 
 def part_throughput(cfg, work, out):
     res = {"what": "SPH3D on the dam-break deck's physics, a window from t = %g s (flow under way), "
-                   "adaptive time step, no output; 2 ranks with rcb balancing (the production set-up) "
+                   "adaptive time step, no output; 2 ranks with weighted rcb balancing (the production set-up) "
                    "and 1 rank" % cfg["state_t"], "runs": {}}
     for name in cfg["resolutions"]:
         st = state(cfg, work, name)
@@ -357,9 +360,12 @@ def part_scaling(cfg, work, out):
     steps = cfg["scaling_steps"]
     ncores = os.cpu_count() or 1
     runs = []
-    for nprocs, bal in ((1, "none"), (2, "none"), (2, "rcb"), (4, "rcb")):
-        w = window("sph3d", st, work / ("scaling_%d_%s" % (nprocs, bal)), steps, nprocs, bal)
-        w["label"] = "%d rank%s%s%s" % (nprocs, "s" if nprocs > 1 else "", ", rcb" if bal == "rcb" else "",
+    for nprocs, bal, bw in ((1, "none", 0.05), (2, "none", 0.05), (2, "rcb", 1.0), (2, "rcb", 0.05),
+                            (4, "rcb", 0.05)):
+        w = window("sph3d", st, work / ("scaling_%d_%s_%g" % (nprocs, bal, bw)), steps, nprocs, bal, bweight=bw)
+        w["label"] = "%d rank%s%s%s" % (nprocs, "s" if nprocs > 1 else "",
+                                        "" if bal != "rcb" else (", rcb by count" if bw == 1.0 else
+                                                                 ", rcb weighted"),
                                         ", oversubscribed (%d cores)" % ncores if nprocs > ncores else "")
         w["oversubscribed"] = nprocs > ncores
         runs.append(w)
@@ -373,7 +379,7 @@ def part_scaling(cfg, work, out):
                                  "cores": ncores, "runs": runs})
     p = plt()
     fig, ax = p.subplots(figsize=(7, 4))
-    ax.bar(range(len(runs)), [w["speedup"] for w in runs], color=["C0", "C1", "C2", "C7"])
+    ax.bar(range(len(runs)), [w["speedup"] for w in runs], color=["C0", "C1", "C3", "C2", "C7"])
     for k, w in enumerate(runs):
         ax.text(k, w["speedup"], "%.2f\n(eff. %.0f%%)" % (w["speedup"], 100 * w["efficiency"]),
                 ha="center", va="bottom", fontsize=8)

@@ -72,3 +72,23 @@ def test_sample_file(lammps_instance, tmp_path):
     assert np.all(rows[:, 3] == 2.0)
     # the block is unconfined and starts to spread, so only the first sample is the hydrostatic value
     assert np.all(np.abs(rows[:, 1] - 0.5) < 0.05 * 0.05) and abs(rows[0, 2] - RHO0 * G * 0.3) < 0.005 * RHO0 * G * 0.5
+
+
+@pytest.mark.parametrize("dr,hfac", [(0.05, 1.2), (0.05, 1.5)])
+def test_numpy_height_equals_the_compute(lammps_instance, dr, hfac):
+    """sph3d.analysis.free_surface_height (used by bench/ on the peer's
+    particles) is the compute's definition: on a perturbed block (positions
+    jittered by 0.2 dr, so that nothing is a lattice coincidence) the two agree
+    to 1e-9 dr (summation order only)."""
+    from sph3d.analysis import free_surface_height
+    L = lammps_instance
+    depth = 0.5
+    vals = block(L, dr, hfac, depth, extra=f"displace_atoms all random {0.2 * dr} {0.2 * dr} {0.2 * dr} 7 units box")
+    n = L.get_natoms()
+    x = np.array(L.numpy.extract_atom("x")[:n])
+    rho = np.array(L.numpy.extract_atom("rho")[:n])
+    vol = RHO0 * dr ** 3 / rho
+    for (x0, y0), hc in zip(((0.5, 0.5), (0.37, 0.61), (1.3, 0.5)), vals[:3]):
+        hn = free_surface_height(x, vol, x0, y0, hfac * dr, 0.0, 1.2)
+        assert abs(hn - hc) < 1e-9 * dr, (x0, y0, hn, hc)
+    assert vals[0] > 0.3    # the lines through the block are wet

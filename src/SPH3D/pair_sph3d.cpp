@@ -208,6 +208,61 @@ PairSPH3D::Lists PairSPH3D::lists()
    communication.
 ------------------------------------------------------------------------- */
 
+// room for at least n elements, with a quarter more (std::vector would double:
+// the lists are most of the style's memory, docs/benchmarks/README.md)
+template <class T> static void grow(std::vector<T> &vec, size_t n)
+{
+  const size_t cap = n + n / 4 + 1024;
+  vec.reserve(cap);
+  vec.resize(cap);
+}
+
+/* ----------------------------------------------------------------------
+   the candidates of build_own_list, cell row by cell row, tested without
+   branches: each is written at the end of the list and kept (the end
+   advanced) only when it passes. WRITE = 0 only counts. Returns the entries.
+------------------------------------------------------------------------- */
+
+template <int WRITE>
+size_t PairSPH3D::scan_cells(const double *const *x, const int *type, int nlocal, const int *n,
+                             const std::vector<int> &rows, double rl2)
+{
+  size_t end = 0;
+  int sink = 0;
+  if (WRITE) own_ilist.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if (kind[type[i]] != FLUID) continue;
+    if (WRITE) {
+      own_ilist.push_back(i);
+      own_first[i] = (int) end;
+    }
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int c = bin_of[i];
+    const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+    for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
+      const int Y = cy + rows[s3], Z = cz + rows[s3 + 1];
+      if (Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
+      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
+      const int crow = (Z * n[1] + Y) * n[0];
+      const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
+      if (WRITE && end + (k1 - k0) > own_j.size()) grow(own_j, end + (k1 - k0));
+      int *const out = WRITE ? own_j.data() : &sink;
+      for (int k = k0; k < k1; k++) {
+        const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
+        const int j = bin_atom[k];
+        // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
+        const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+        const bool fluid_ok = (j < nlocal) ? (j > i) : above;
+        const bool keep = (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        out[WRITE ? end : 0] = j;
+        end += keep;
+      }
+    }
+    if (WRITE) own_numneigh[i] = (int) end - own_first[i];
+  }
+  return end;
+}
+
 void PairSPH3D::build_own_list()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -220,7 +275,6 @@ void PairSPH3D::build_own_list()
   const double rl = KernelM5::support * h + neighbor->skin;
   const double rl2 = rl * rl;
 
-  own_ilist.clear();
   own_numneigh.assign(nlocal, 0);
   own_first.assign(nlocal, 0);
   own_firstneigh.assign(nlocal, nullptr);
@@ -288,42 +342,29 @@ void PairSPH3D::build_own_list()
       rows.push_back(r);
     }
 
-  // candidates are tested without branches: every one is written at the end
-  // of the list and kept (the end advanced) only when it passes
-  size_t end = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (kind[type[i]] != FLUID) continue;
-    own_ilist.push_back(i);
-    own_first[i] = (int) end;
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int c = bin_of[i];
-    const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
-    for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
-      const int Y = cy + rows[s3], Z = cz + rows[s3 + 1];
-      if (Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
-      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
-      const int crow = (Z * n[1] + Y) * n[0];
-      const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
-      if (end + (k1 - k0) > own_j.size()) own_j.resize(2 * (end + (k1 - k0)) + 1024);
-      int *const out = own_j.data();
-      for (int k = k0; k < k1; k++) {
-        const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
-        const int j = bin_atom[k];
-        // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
-        const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
-        const bool fluid_ok = (j < nlocal) ? (j > i) : above;
-        const bool keep = (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
-        out[end] = j;
-        end += keep;
-      }
-    }
-    own_numneigh[i] = (int) end - own_first[i];
+  // the first build counts its entries before it stores them, so that the
+  // list is allocated once at its size (growing it step by step touched
+  // several times its size: the peak memory, docs/benchmarks/README.md)
+  if (own_j.empty()) {
+    const size_t count = scan_cells<0>(x, type, nlocal, n, rows, rl2);
+    own_j.reserve(count + count / 8 + 1024);
+    own_j.resize(own_j.capacity());
   }
+  const size_t end = scan_cells<1>(x, type, nlocal, n, rows, rl2);
   for (const int i : own_ilist) own_firstneigh[i] = own_j.data() + own_first[i];
-  near_j.resize(end);
-  near_F.resize(end);
   near_first.resize(own_ilist.size());
   near_num.resize(own_ilist.size());
+  // the pairs within the support: at most the entries; allocated once at the
+  // first build from the volume ratio (2.5h / (2.5h + skin))^3 with a margin,
+  // grown by a quarter in continuity() if ever short
+  if (near_j.empty()) {
+    const double ratio = std::min(1.0, 1.1 * std::pow(KernelM5::support * h / rl, 3.0));
+    const size_t cap = (size_t) (ratio * (double) end) + 1024;
+    near_j.reserve(cap);
+    near_j.resize(cap);
+    near_F.reserve(cap);
+    near_F.resize(cap);
+  }
   own_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -477,8 +518,8 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
   const double eta2 = eta * eta * h * h;
 
   const double rmin2 = 1.0e-24 * h * h;
-  int *const nj = near_j.data();
-  double *const nF = near_F.data();
+  int *nj = near_j.data();
+  double *nF = near_F.data();
   int pos = 0;
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
@@ -493,6 +534,12 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
       // pass 1, without branches: the entries within the support, into near_j
       // (a branch on r < 2.5h mispredicts on a third of the entries)
       near_first[ii] = pos;
+      if ((size_t) (pos + jnum) > near_j.size()) {
+        grow(near_j, pos + jnum);
+        grow(near_F, pos + jnum);
+        nj = near_j.data();
+        nF = near_F.data();
+      }
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj];
         const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
@@ -929,7 +976,7 @@ void PairSPH3D::init_style()
 
 int PairSPH3D::foreign_exclusions()
 {
-  if (!neighbor->exclude) return 0;
+  // (neighbor->exclude is set by Neighbor::init, which runs after this)
   if (neighbor->nex_group || neighbor->nex_mol) return 1;
   for (int m = 0; m < neighbor->nex_type; m++)
     if (kind[neighbor->ex1_type[m]] == FLUID || kind[neighbor->ex2_type[m]] == FLUID) return 1;

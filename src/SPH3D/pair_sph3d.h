@@ -94,6 +94,9 @@ class PairSPH3D : public Pair {
   bigint own_builds;             // builds of the own list, and the seconds they took
   double own_seconds;
   void build_own_list();
+  template <int WRITE>
+  size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,
+                    double rl2);
   int foreign_exclusions();
 
   void allocate();
