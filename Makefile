@@ -5,7 +5,8 @@
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
 #   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
-#                (about 25 min here); make bench PARTS="peer scaling" runs some parts only
+#                (about 55 min here, half of it the paper's full case); make bench PARTS="peer scaling"
+#                runs some parts only; make bench-history reruns the commits of the optimisations
 
 PY        ?= /usr/bin/python3
 NP        ?= $(shell nproc)
@@ -15,7 +16,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo validate bench clean install
+.PHONY: all setup build test demo validate bench bench-history clean install
 
 all: build
 
@@ -51,6 +52,9 @@ validate: build
 PARTS ?= all
 bench: build
 	$(PY) -W ignore bench/bench.py $(PARTS)
+
+bench-history: build
+	bash bench/history.sh
 
 install: build
 	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d

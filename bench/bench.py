@@ -2,7 +2,8 @@
 """SPH3D benchmarks, side by side with LAMMPS's own SPH package (the peer).
 
     /usr/bin/python3 bench/bench.py all            # every part (make bench)
-    /usr/bin/python3 bench/bench.py PART ...       # states throughput peer skin scaling memory poiseuille dambreak
+    /usr/bin/python3 bench/bench.py PART ...       # states throughput peer skin scaling memory poiseuille
+                                                   # dambreak papercase summary
     /usr/bin/python3 bench/bench.py all --size quick --out DIR   # the tiny run of the test suite
 
 Each part writes DIR/PART.json (and a PNG where it has a plot) with the date,
@@ -50,7 +51,11 @@ SIZES = {
         "skins": [0.15, 0.3, 0.5, 0.8],
         "scaling": "paper", "scaling_steps": 60,
         "channel_N": [8, 12, 16, 24], "channel_nu": 0.1, "channel_tend": 32.0,
-        "dambreak_dr": [0.08, 0.06, 0.04], "dambreak_tend": 6.0,
+        "dambreak_dr": [0.08, 0.06, 0.05, 0.04], "dambreak_tend": 6.0,
+        # the peer keeps its particles in the tank only with dt = 0.05 h/c0 (at 0.2 it lost
+        # all of them by 1.6 s, at 0.1 a sixth by 1.5 s at dr = 0.04); 0.04 would take 20 min
+        "peer_dambreak_dr": [0.08, 0.06, 0.05], "peer_dambreak_dtf": 0.05,
+        "papercase": "paper",                # the paper's full case: validate dambreak --size paper
     },
     "quick": {
         "resolutions": {"default": 0.08, "paper": 0.07},
@@ -61,6 +66,8 @@ SIZES = {
         "scaling": "paper", "scaling_steps": 20,
         "channel_N": [6, 8, 10], "channel_nu": 0.1, "channel_tend": 0.5,
         "dambreak_dr": [0.08, 0.07, 0.06], "dambreak_tend": 0.1,
+        "peer_dambreak_dr": [0.08, 0.07, 0.06], "peer_dambreak_dtf": 0.05,
+        "papercase": "quick",
     },
 }
 
@@ -520,8 +527,12 @@ def part_dambreak(cfg, work, out):
         log, rss, wall = run_lmp(DAMBREAK, wd, {"dr": dr, "tend": tend}, nprocs=nprocs)
         r = parse_loop(log)
         names, hts = analysis.read_ave_time(wd / "dambreak.heights")
+        _, chk = analysis.read_ave_time(wd / "dambreak.checks")
         sc = dambreak_scores(hts[:, 0], hts[:, 2], hts[:, 4], tend)
-        rows_a.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs))
+        rows_a.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
+                           fluid_lost=int(chk[0, 1] - chk[:, 1].min())))
+    dtf = cfg["peer_dambreak_dtf"]
+    for dr in cfg["peer_dambreak_dr"]:
         # the peer from SPH3D's initial particles (one step in)
         sd = work / ("dambreak_init_%g" % dr)
         if not (sd / "peer.data").is_file():
@@ -529,20 +540,20 @@ def part_dambreak(cfg, work, out):
                                             "out": "init"})
             peer.convert_data(sd / "sph3d.data", sd / "peer.data")
         wd = work / ("dambreak_peer_%g" % dr)
-        log, rss, wall = run_lmp(HERE / "in.dambreak_peer", wd, {"data": sd / "peer.data", "dr": dr, "tend": tend},
-                                 nprocs=nprocs)
+        log, rss, wall = run_lmp(HERE / "in.dambreak_peer", wd, {"data": sd / "peer.data", "dr": dr, "tend": tend,
+                                                                 "dtf": dtf}, nprocs=nprocs)
         r = parse_loop(log)
         steps, h2, h4 = peer_heights(wd / "peer.near", dr)
-        dt = 0.2 * 1.2 * dr / (10.0 * math.sqrt(2 * 9.81 * 0.55))
+        dt = dtf * 1.2 * dr / (10.0 * math.sqrt(2 * 9.81 * 0.55))
         sc = dambreak_scores(steps * dt, h2, h4, tend)
         th = np.array(r["thermo"])
         lost = int(th[0, 2] - th[:, 2].min()) if len(th) else None
         rows_b.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                           fluid_lost=lost))
+                           fluid_lost=lost, dtf=dtf))
     res = write(out, "error_runtime_dambreak",
-                {"what": "MARIN dam break, %g s, %d ranks (rcb balancing); error = mean of the H2 and H4 RMS "
-                         "against the experiment over 0-%g s (heights by compute sph3d/probe's definition for "
-                         "both codes)" % (tend, nprocs, tend),
+                {"what": "MARIN dam break, %g s, %d ranks (weighted rcb balancing); error = mean of the H2 and H4 "
+                         "RMS against the experiment over 0-%g s (heights by compute sph3d/probe's definition for "
+                         "both codes); SPH3D at its adaptive step, the peer at %g h/c0" % (tend, nprocs, tend, dtf),
                  "series": {"SPH3D": rows_a, "LAMMPS SPH package": rows_b}})
     p = plt()
     fig, ax = p.subplots(figsize=(7, 4.5))
@@ -558,6 +569,33 @@ def part_dambreak(cfg, work, out):
     fig.tight_layout()
     fig.savefig(out / "error_runtime_dambreak.png", dpi=110)
     return res
+
+
+# ---------------------------------------------------------------------------
+# the paper's full case: 6 s at dr = 55/30 cm on 2 ranks (about 30 min here)
+
+def papercase_summary(v):
+    """The figures of a validate_dambreak result (sph3d.validate), with LAMMPS's
+    own memory accounting of the run from its log."""
+    log = Path(v["files"]["log"]).read_text()
+    mem = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes", log)
+    out = {k: v[k] for k in ("size", "dr", "ranks", "tend", "wall_s", "loop_s", "steps", "particles",
+                             "fluid_particles", "H2", "H4", "checks")}
+    out["lammps_memory_mbytes_per_rank_max"] = float(mem[-1][2]) if mem else None
+    out["wall_minutes"] = v["wall_s"] / 60.0
+    out["ms_per_step"] = 1e3 * v["loop_s"] / v["steps"]
+    return out
+
+
+def part_papercase(cfg, work, out, reuse=None):
+    from sph3d.validate import validate_dambreak
+    if reuse:    # a validate_dambreak JSON already run (python3 -m sph3d validate dambreak --size paper --json F)
+        v = json.loads(Path(reuse).read_text())
+    else:
+        v = validate_dambreak(cfg["papercase"], work, nprocs=min(2, os.cpu_count() or 1))
+    return write(out, "papercase", dict(papercase_summary(v), what="the MARIN dam break of examples/dambreak at "
+                                        "the given dr for tend, by sph3d.validate.validate_dambreak (probes, "
+                                        "checks and snapshots included), 2 ranks"))
 
 
 # ---------------------------------------------------------------------------
@@ -600,6 +638,13 @@ def part_summary(cfg, work, out):
     if sk:
         lines.append("| skin (h) | %s; best %.2g |" % (", ".join("%.2g: %.1f ms" % (r["skin_h"], r["step_ms"])
                                                              for r in sk["runs"]), sk["best_skin_h"]))
+    pc = load("papercase")
+    if pc:
+        lines.append("| the dam break at dr %.4g m (%d particles), %g s, %d ranks | %.1f min wall (%d steps, %.1f ms/step); "
+                     "H2/H4 RMS 0-2.5 s %.3f/%.3f m |" % (pc["dr"], pc["particles"], pc["tend"], pc["ranks"],
+                                                          pc["wall_minutes"], pc["steps"], pc["ms_per_step"],
+                                                          pc["H2"]["rms_0_2.5"] or float("nan"),
+                                                          pc["H4"]["rms_0_2.5"] or float("nan")))
     for name in ("error_runtime_poiseuille", "error_runtime_dambreak"):
         e = load(name)
         if e:
@@ -620,8 +665,9 @@ def part_summary(cfg, work, out):
 
 PARTS = {"states": part_states, "throughput": part_throughput, "peer": part_peer, "skin": part_skin,
          "scaling": part_scaling, "memory": part_memory, "poiseuille": part_poiseuille,
-         "dambreak": part_dambreak, "summary": part_summary}
-ORDER = ["states", "peer", "throughput", "skin", "scaling", "memory", "poiseuille", "dambreak", "summary"]
+         "dambreak": part_dambreak, "papercase": part_papercase, "summary": part_summary}
+ORDER = ["states", "peer", "throughput", "skin", "scaling", "memory", "poiseuille", "dambreak", "papercase",
+         "summary"]
 
 
 def main(argv=None):
@@ -630,6 +676,8 @@ def main(argv=None):
     ap.add_argument("--size", choices=sorted(SIZES), default="full")
     ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks"))
     ap.add_argument("--work", default=str(ROOT / "out" / "bench"))
+    ap.add_argument("--reuse-validation", metavar="JSON",
+                    help="papercase: take the figures of a validate dambreak JSON already run instead of running it")
     a = ap.parse_args(argv)
     cfg = SIZES[a.size]
     out, work = Path(a.out), Path(a.work) / a.size
@@ -637,7 +685,10 @@ def main(argv=None):
     for name in parts:
         t0 = time.time()
         print("bench: %s ..." % name, file=sys.stderr)
-        PARTS[name](cfg, work, out)
+        if name == "papercase":
+            part_papercase(cfg, work, out, reuse=a.reuse_validation)
+        else:
+            PARTS[name](cfg, work, out)
         print("bench: %s done in %.0f s" % (name, time.time() - t0), file=sys.stderr)
     return 0
 

@@ -97,5 +97,7 @@ def test_skin_and_error_runtime_fields(bench_out):
         assert all(positive(r["loop_s"]) and r["rms"] is not None and math.isfinite(r["rms"]) for r in rows)
     for name in ("error_runtime_poiseuille.png", "error_runtime_dambreak.png", "scaling.png"):
         assert (bench_out / name).stat().st_size > 1000
+    pc = load(bench_out, "papercase")
+    assert positive(pc["wall_s"]) and pc["steps"] > 0 and pc["checks"]["fluid_count_min"] > 0
     table = (bench_out / "summary.md").read_text()
     assert table.count("\n|") >= 10 and "LAMMPS SPH package" in table
