@@ -656,7 +656,8 @@ def part_summary(cfg, work, out):
                                                       ("%.3g" % r[key]) if r[key] is not None else "n/a",
                                                       r["loop_s"]) for r in rows)))
     h = header()
-    txt = ("# SPH3D benchmark summary\n\nMeasured %s on %s (%s cores), LAMMPS %s.\n\n" % (
+    txt = ("# SPH3D benchmark summary\n\nWritten %s from the JSON files beside it (each records when and "
+           "where it was measured: here %s, %s cores, LAMMPS %s).\n\n" % (
         h["machine"]["time"], h["machine"]["cpu"], h["machine"]["cores"], h["lammps"]) + "\n".join(lines) + "\n")
     (out / "summary.md").write_text(txt)
     print(txt)
