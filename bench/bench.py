@@ -198,6 +198,19 @@ def plt():
     return p
 
 
+def finish(fig, ax, path, ylabel, title, ticks=None, ticklabels=None, tickfont=7, legend=True):
+    """The common end of every plot of the benchmarks: labels, title, legend, PNG."""
+    if ticklabels is not None:
+        ax.set_xticks(ticks if ticks is not None else range(len(ticklabels)))
+        ax.set_xticklabels(ticklabels, fontsize=tickfont)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    if legend:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
 # ---------------------------------------------------------------------------
 # states: the dam break at t = state_t, for SPH3D and converted for the peer
 
@@ -280,14 +293,9 @@ def part_throughput(cfg, work, out):
     for k, s in enumerate(secs):
         ax.bar(range(len(labels)), bars[:, k], bottom=bottoms, label=s)
         bottoms += bars[:, k]
-    ax.set_xticks(range(len(labels)))
-    ax.set_xticklabels(labels, fontsize=7)
-    ax.set_ylabel("ms per step")
-    ax.set_title("SPH3D dam-break step, LAMMPS timer breakdown (Modify holds Eq. 7 and the list build)",
-                 fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "throughput.png", dpi=110)
+    finish(fig, ax, out / "throughput.png", "ms per step",
+           "SPH3D dam-break step, LAMMPS timer breakdown (Modify holds Eq. 7 and the list build)",
+           ticklabels=labels)
     return res
 
 
@@ -330,14 +338,10 @@ def part_peer(cfg, work, out):
     x = np.arange(len(rounds))
     ax.bar(x - 0.2, [r["sph3d"]["step_ms"] for r in rounds], 0.4, label="SPH3D")
     ax.bar(x + 0.2, [r["peer"]["step_ms"] for r in rounds], 0.4, label="LAMMPS SPH package")
-    ax.set_xticks(x)
-    ax.set_xticklabels(["round %d\npeer/SPH3D = %.2f" % (k + 1, r) for k, r in enumerate(ratios)], fontsize=8)
-    ax.set_ylabel("ms per step (1 rank)")
-    ax.set_title("identical dam-break particle set, %d particles, %s" % (st["particles"], res["machine"]["cpu"]),
-                 fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "peer.png", dpi=110)
+    finish(fig, ax, out / "peer.png", "ms per step (1 rank)",
+           "identical dam-break particle set, %d particles, %s" % (st["particles"], res["machine"]["cpu"]),
+           ticks=x, ticklabels=["round %d\npeer/SPH3D = %.2f" % (k + 1, r) for k, r in enumerate(ratios)],
+           tickfont=8)
     return res
 
 
@@ -390,13 +394,10 @@ def part_scaling(cfg, work, out):
     for k, w in enumerate(runs):
         ax.text(k, w["speedup"], "%.2f\n(eff. %.0f%%)" % (w["speedup"], 100 * w["efficiency"]),
                 ha="center", va="bottom", fontsize=8)
-    ax.set_xticks(range(len(runs)))
-    ax.set_xticklabels([w["label"] for w in runs], fontsize=7)
-    ax.set_ylabel("speed-up over 1 rank")
     ax.set_ylim(0, max(w["speedup"] for w in runs) * 1.3)
-    ax.set_title("SPH3D scaling, %s resolution, %d particles" % (name, st["particles"]), fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out / "scaling.png", dpi=110)
+    finish(fig, ax, out / "scaling.png", "speed-up over 1 rank",
+           "SPH3D scaling, %s resolution, %d particles" % (name, st["particles"]),
+           ticklabels=[w["label"] for w in runs], legend=False)
     return res
 
 
@@ -470,11 +471,7 @@ def part_poiseuille(cfg, work, out):
         for r in rows:
             ax.annotate("%d" % r["N"], (r["loop_s"], r["l2"]), fontsize=7)
     ax.set_xlabel("run time (s, 1 rank)")
-    ax.set_ylabel("L2 error of u / u_max")
-    ax.set_title("channel flow: error against run time (labels: H/dr)", fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "error_runtime_poiseuille.png", dpi=110)
+    finish(fig, ax, out / "error_runtime_poiseuille.png", "L2 error of u / u_max", "channel flow: error against run time (labels: H/dr)")
     return res
 
 
@@ -563,11 +560,7 @@ def part_dambreak(cfg, work, out):
         for a, b, c in pts:
             ax.annotate("%g" % c, (a, b), fontsize=7)
     ax.set_xlabel("run time (s, %d ranks)" % nprocs)
-    ax.set_ylabel("RMS of H2, H4 against MARIN (m)")
-    ax.set_title("dam break: error against run time (labels: dr in m)", fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "error_runtime_dambreak.png", dpi=110)
+    finish(fig, ax, out / "error_runtime_dambreak.png", "RMS of H2, H4 against MARIN (m)", "dam break: error against run time (labels: dr in m)")
     return res
 
 

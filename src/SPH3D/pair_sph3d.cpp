@@ -100,6 +100,8 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   own_built = F_step = F_built = -1;
   own_seconds = 0.0;
   own_builds = 0;
+  entries = 0;
+  entries_at = -1;
   npairs = 0;
   // compute pair sph3d: pairs within the support in the last force computation,
   // entries of the pair list, own-list builds, seconds spent building it
@@ -172,9 +174,12 @@ void PairSPH3D::compute(int eflag, int vflag)
   if (visc == VISC_MONAGHAN) dispatch<VISC_MONAGHAN>(newton, evflag);
   else if (visc == VISC_MORRIS) dispatch<VISC_MORRIS>(newton, evflag);
   else dispatch<VISC_NONE>(newton, evflag);
-  const Lists L = lists();
-  bigint entries = 0;
-  for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
+  if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
+    const Lists L = lists();
+    entries = 0;
+    for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
+    entries_at = neighbor->ncalls;
+  }
   pvector[0] = (double) npairs;
   pvector[1] = (double) entries;
   pvector[2] = (double) own_builds;
@@ -966,6 +971,7 @@ void PairSPH3D::init_style()
     }
   }
   sorted_at = -1;
+  entries_at = -1;
 }
 
 /* ----------------------------------------------------------------------

@@ -91,6 +91,7 @@ class PairSPH3D : public Pair {
   std::vector<double> cbuf;    // per-particle pair buffers of the vectorised loops
   bigint F_step, F_built;    // timestep and build of near_* (valid for compute() of that step)
   bigint npairs;                 // pairs within the support in the last compute()
+  bigint entries, entries_at;    // entries of the pair list, and the neighbour build they count
   bigint own_builds;             // builds of the own list, and the seconds they took
   double own_seconds;
   void build_own_list();
