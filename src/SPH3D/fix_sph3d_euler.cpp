@@ -68,13 +68,7 @@ void FixSPH3DEuler::setup_pre_force(int /*vflag*/)
 void FixSPH3DEuler::pre_force(int /*vflag*/)
 {
   pair->continuity();
-  double *rho = atom->rho;
-  const double *drho = atom->drho;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) rho[i] += dt * drho[i];
-  pair->forward_density();
+  pair->update_density(dt, groupbit);    // Eqs. (7), (13); boundary rho >= rho0
 }
 
 /* ---------------------------------------------------------------------- */

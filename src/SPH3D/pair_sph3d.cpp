@@ -38,7 +38,9 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "fix.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -56,21 +58,28 @@ using SPH3D::KernelM5;
 
 /* ----------------------------------------------------------------------
    density rates of one pair (a,b): Eq. (7), and with DD the density
-   diffusion of the delta-SPH family (Molteni & Colagrossi 2009),
-     drho_a/dt += delta h cbar sum_b 2 (rho_a - rho_b) F r^2/(r^2+eta^2) m_b/rho_b,
+   diffusion of the delta-SPH family,
+     drho_a/dt += delta h cbar sum_b 2 psi_ab F r^2/(r^2+eta^2) m_b/rho_b,
    a Laplacian of rho (F = W'/r < 0); ddpref = 2 delta h cbar, 0 unless a and
-   b are both fluid. The (b,a) diffusion term is exactly minus g.
+   b are both fluid. DD = 1 (Molteni & Colagrossi 2009): psi_ab = rho_a - rho_b.
+   DD = 2 (after Fourtakas et al. 2019): psi_ab = rho_a - rho_b - hyd, where
+   hyd = rho_a^H - rho_b^H = (rho/c^2)_ab g.r_ab is the difference of the
+   hydrostatic densities of a and b (dp = rho g.dr, drho = dp/c^2, the pair's
+   mean of rho/c^2: exact to second order in r), so that water at rest under
+   gravity is a steady state of the diffusion. The (b,a) diffusion term is
+   exactly minus the (a,b) one.
 ------------------------------------------------------------------------- */
 
 template <int DD>
 static inline void density_rates(double ur, double F, double rsq_reg, double mi, double mj,
                                  double rhoi, double rhoj, double irhoi, double irhoj, double ddpref,
-                                 double &dri, double &drj)
+                                 double hyd, double &dri, double &drj)
 {
   dri = mj * ur * F;    // Eq. (7)
   drj = mi * ur * F;    // Eq. (7) for b, Eq. (13) when b is a boundary particle
   if (DD) {    // rsq_reg = r^2/(r^2+eta^2)
-    const double g = ddpref * (rhoi - rhoj) * F * rsq_reg;
+    const double psi = (DD == 2) ? (rhoi - rhoj) - hyd : (rhoi - rhoj);
+    const double g = ddpref * psi * F * rsq_reg;
     dri += g * mj * irhoj;
     drj -= g * mi * irhoi;
   }
@@ -83,8 +92,12 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
     c0(nullptr), gamma(nullptr), nu(nullptr), eos(nullptr), kvisc_nu(nullptr), nu_pair(nullptr),
     avisc_pref(nullptr), ddiff_pref(nullptr),
     any_viscosity(0),
-    nmax(0), press(nullptr), inv_rho(nullptr)
+    nmax(0), press(nullptr), inv_rho(nullptr), ddk(nullptr)
 {
+  ddiff_form = DD_MOLTENI;
+  wall_slip = wall_tension = 0;
+  gvec = nullptr;
+  gzero[0] = gzero[1] = gzero[2] = 0.0;
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -118,6 +131,7 @@ PairSPH3D::~PairSPH3D()
   delete[] pvector;
   memory->destroy(press);
   memory->destroy(inv_rho);
+  memory->destroy(ddk);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -144,8 +158,11 @@ void PairSPH3D::grow_particle_arrays()
     nmax = atom->nmax;
     memory->destroy(press);
     memory->destroy(inv_rho);
+    memory->destroy(ddk);
     memory->create(press, nmax, "pair:sph3d:press");
     memory->create(inv_rho, nmax, "pair:sph3d:inv_rho");
+    memory->create(ddk, nmax, "pair:sph3d:ddk");
+    std::fill(ddk, ddk + nmax, 0.0);    // stays 0 for the Molteni form
   }
 }
 
@@ -167,6 +184,7 @@ void PairSPH3D::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   particle_state();
+  if (!external_continuity && ddiff > 0.0) diffusion_state();
 
   const int newton = force->newton_pair;
   const int visc = any_viscosity ? viscosity_form : VISC_NONE;
@@ -446,31 +464,71 @@ void PairSPH3D::sort_neighbors()
    (drho was zeroed with the forces). Called by fix sph3d/euler.
 ------------------------------------------------------------------------- */
 
+template <int LIST> void PairSPH3D::continuity_form(const Lists &L)
+{
+  const int dd = ddiff > 0.0 ? ddiff_form : 0;
+  if (dd == DD_FOURTAKAS) continuity_eval<LIST, 2>(L);
+  else if (dd) continuity_eval<LIST, 1>(L);
+  else continuity_eval<LIST, 0>(L);
+}
+
 void PairSPH3D::continuity()
 {
-  const int dd = ddiff > 0.0;
   grow_particle_arrays();
-  if (dd) {    // 1/rho for the density diffusion (the pressures are not needed here)
-    const int nall = atom->nlocal + atom->nghost;
-    const double *const rho = atom->rho;
-    for (int i = 0; i < nall; i++) inv_rho[i] = 1.0 / rho[i];
-  }
+  if (ddiff > 0.0) diffusion_state();
   const Lists L = lists();
   if (ordered) {
     sort_neighbors();
-    if (dd) continuity_eval<2, 1>(L); else continuity_eval<2, 0>(L);
+    continuity_form<2>(L);
   } else if (force->newton_pair) {
     if (own_list) {    // also stores W'(r)/r for the force loop of this step
-      if (dd) continuity_eval<3, 1>(L); else continuity_eval<3, 0>(L);
+      continuity_form<3>(L);
       F_step = update->ntimestep;
       F_built = own_built;
     } else {
-      if (dd) continuity_eval<1, 1>(L); else continuity_eval<1, 0>(L);
+      continuity_form<1>(L);
     }
     comm->reverse_comm_pair(this);
   } else {
-    if (dd) continuity_eval<0, 1>(L); else continuity_eval<0, 0>(L);
+    continuity_form<0>(L);
   }
+}
+
+/* ----------------------------------------------------------------------
+   per particle, for the density diffusion: 1/rho, and rho/c^2 for the
+   hydrostatic form (the pressures are not needed for Eq. 7)
+------------------------------------------------------------------------- */
+
+void PairSPH3D::diffusion_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  for (int i = 0; i < nall; i++) inv_rho[i] = 1.0 / rho[i];
+  if (ddiff_form == DD_FOURTAKAS)
+    for (int i = 0; i < nall; i++) ddk[i] = eos[type[i]].rho_over_c2(rho[i]);
+}
+
+/* ----------------------------------------------------------------------
+   rho^{n+1} = rho^n + dt drho/dt (Eqs. 7 and 13) for the owned particles of
+   a group; boundary particles are held at rho >= rho0 (no tension: a wall
+   cannot pull on the water; docs/pair_sph3d.md) unless walltension yes.
+   Then the new densities go to the ghosts.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::update_density(double dt, int groupbit)
+{
+  double *const rho = atom->rho;
+  const double *const drho = atom->drho;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    rho[i] += dt * drho[i];
+    if (!wall_tension && kind[type[i]] != FLUID && rho[i] < rho0[type[i]]) rho[i] = rho0[type[i]];
+  }
+  forward_density();
 }
 
 /* ----------------------------------------------------------------------
@@ -483,10 +541,11 @@ template <int DD>
 static void continuity_pairs(int n, const double *__restrict dx, const double *__restrict dy,
                              const double *__restrict dz, const double *__restrict ur, const double *__restrict mj,
                              const double *__restrict rhoj, const double *__restrict irhoj,
-                             const double *__restrict ddpref, double *__restrict F, double *__restrict dri,
-                             double *__restrict drj, double rmin2, double eta2, double inv_h, double grad_pref,
-                             double mi, double rhoi, double irhoi)
+                             const double *__restrict ddpref, const double *__restrict kj, double *__restrict F,
+                             double *__restrict dri, double *__restrict drj, double rmin2, double eta2, double inv_h,
+                             double grad_pref, double mi, double rhoi, double irhoi, double ki, const double *g)
 {
+  const double gx = g[0], gy = g[1], gz = g[2];
   for (int k = 0; k < n; k++) {
     const double rsq = dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k];
     // 1/r and r^2/(r^2+eta^2) from one division, 1/(r (r^2+eta^2)). No
@@ -496,7 +555,8 @@ static void continuity_pairs(int n, const double *__restrict dx, const double *_
     const double r = std::sqrt(rsq + rmin2), e = rsq + eta2, inv = 1.0 / (r * e);
     const double Fk = grad_pref * KernelM5::dw(r * inv_h) * (e * inv);
     F[k] = Fk;
-    density_rates<DD>(ur[k], Fk, rsq * r * inv, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], dri[k],
+    const double hyd = (DD == 2) ? 0.5 * (ki + kj[k]) * (gx * dx[k] + gy * dy[k] + gz * dz[k]) : 0.0;
+    density_rates<DD>(ur[k], Fk, rsq * r * inv, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], hyd, dri[k],
                       drj[k]);
   }
 }
@@ -523,6 +583,8 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
   const double eta2 = eta * eta * h * h;
 
   const double rmin2 = 1.0e-24 * h * h;
+  const double *const g = gravity();
+  const double *const kk = ddk;    // rho/c^2, DD == 2 only
   int *nj = near_j.data();
   double *nF = near_F.data();
   int pos = 0;
@@ -531,6 +593,7 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
     const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
     const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
     const double mi = mass[type[i]], rhoi = rho[i], iri = irho[i];
+    const double ki = (DD == 2) ? kk[i] : 0.0;
     const double *const dd_i = ddiff_pref[type[i]];
     double drhoi = 0.0;
     const int *jlist = L.firstneigh[i];
@@ -558,11 +621,11 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
       // pass 2 in three loops, so that the arithmetic vectorises: gather the
       // pair data, compute (no memory but the buffers), scatter
       const int n = jnum;
-      if ((int) cbuf.size() < 10 * n) cbuf.resize(10 * n);
+      if ((int) cbuf.size() < 11 * n) cbuf.resize(11 * n);
       double *__restrict const bdx = cbuf.data(), *__restrict const bdy = bdx + n, *__restrict const bdz = bdy + n;
       double *__restrict const bur = bdz + n, *__restrict const bmj = bur + n, *__restrict const brj = bmj + n;
       double *__restrict const birj = brj + n, *__restrict const bdd = birj + n, *__restrict const bri = bdd + n;
-      double *__restrict const brj_out = bri + n;
+      double *__restrict const brj_out = bri + n, *__restrict const bkj = brj_out + n;
       double *__restrict const Fo = nF + near_first[ii];
       for (int k = 0; k < n; k++) {
         const int j = jlist[k];
@@ -574,9 +637,10 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
         brj[k] = rho[j];
         birj[k] = irho[j];
         bdd[k] = dd_i[type[j]];
+        if (DD == 2) bkj[k] = kk[j];
       }
-      continuity_pairs<DD>(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, Fo, bri, brj_out, rmin2, eta2, inv_h,
-                           grad_pref, mi, rhoi, iri);
+      continuity_pairs<DD>(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, Fo, bri, brj_out, rmin2, eta2, inv_h,
+                           grad_pref, mi, rhoi, iri, ki, g);
       for (int k = 0; k < n; k++) {
         drho[jlist[k]] += brj_out[k];
         drhoi += bri[k];
@@ -596,8 +660,10 @@ template <int LIST, int DD> void PairSPH3D::continuity_eval(const Lists &L)
           F = KernelM5::grad_over_r(rsq, inv_h, grad_pref);
         }
         const double ur = (vxi - va[3 * j]) * dx + (vyi - va[3 * j + 1]) * dy + (vzi - va[3 * j + 2]) * dz;
+        const double hyd = (DD == 2) ? 0.5 * (ki + kk[j]) * (g[0] * dx + g[1] * dy + g[2] * dz) : 0.0;
         double dri, drj;
-        density_rates<DD>(ur, F, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, irho[j], dd_i[type[j]], dri, drj);
+        density_rates<DD>(ur, F, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, irho[j], dd_i[type[j]], hyd, dri,
+                          drj);
         drhoi += dri;
         if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
       }
@@ -691,6 +757,7 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
   const double grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;    // sigma_3/h^4
   const double eta2 = eta * eta * h * h;
+  const double *const gdd = (ddiff_form == DD_FOURTAKAS) ? gravity() : gzero;
 
   bigint np = 0;
 
@@ -704,6 +771,7 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
     const double *const nu_i = nu_pair[itype];
     const double *const av_i = avisc_pref[itype];
     const double *const dd_i = ddiff_pref[itype];
+    const double ki = (CONT && (OPTS & OPT_DD)) ? ddk[i] : 0.0;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
     {
@@ -737,9 +805,11 @@ template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void PairSPH3D::ev
         if (CONT) {
           const double rsq = dx * dx + dy * dy + dz * dz;
           const double ur = dvx * dx + dvy * dy + dvz * dz;
+          // the hydrostatic form's hyd term (g is zero for the Molteni form)
+          const double hyd = (OPTS & OPT_DD) ? 0.5 * (ki + ddk[j]) * (gdd[0] * dx + gdd[1] * dy + gdd[2] * dz) : 0.0;
           double dri, drj;
-          density_rates<(OPTS & OPT_DD) != 0>(ur, F, rsq / (rsq + eta2), mi, mj, rhoi, rho[j], iri, irho[j],
-                                               dd_i[jtype], dri, drj);
+          density_rates<(OPTS & OPT_DD) ? 2 : 0>(ur, F, rsq / (rsq + eta2), mi, mj, rhoi, rho[j], iri, irho[j],
+                                                  dd_i[jtype], hyd, dri, drj);
           drhoi += dri;
           if (LIST == 1 || (LIST == 0 && j < nlocal)) drho[j] += drj;
         }
@@ -803,7 +873,8 @@ void PairSPH3D::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E] [summation fast|ordered]
-                      [background P] [avisc alpha] [ddiff delta]
+                      [background P] [avisc alpha] [ddiff delta] [ddiff_form molteni|fourtakas]
+                      [wall noslip|slip] [walltension no|yes]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -818,6 +889,8 @@ void PairSPH3D::settings(int narg, char **arg)
   ordered = 0;
   background = 0.0;
   avisc = ddiff = 0.0;
+  ddiff_form = DD_MOLTENI;
+  wall_slip = wall_tension = 0;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -842,6 +915,21 @@ void PairSPH3D::settings(int narg, char **arg)
     } else if (key == "ddiff") {
       ddiff = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(ddiff >= 0.0)) error->all(FLERR, "pair_style sph3d: ddiff delta must be >= 0, got {}", arg[iarg + 1]);
+    } else if (key == "ddiff_form") {
+      const std::string form = arg[iarg + 1];
+      if (form == "molteni") ddiff_form = DD_MOLTENI;
+      else if (form == "fourtakas") ddiff_form = DD_FOURTAKAS;
+      else error->all(FLERR, "pair_style sph3d: ddiff_form must be molteni or fourtakas, got '{}'", form);
+    } else if (key == "wall") {
+      const std::string how = arg[iarg + 1];
+      if (how == "noslip") wall_slip = 0;
+      else if (how == "slip") wall_slip = 1;
+      else error->all(FLERR, "pair_style sph3d: wall must be noslip or slip, got '{}'", how);
+    } else if (key == "walltension") {
+      const std::string how = arg[iarg + 1];
+      if (how == "no") wall_tension = 0;
+      else if (how == "yes") wall_tension = 1;
+      else error->all(FLERR, "pair_style sph3d: walltension must be no or yes, got '{}'", how);
     } else if (key == "background") {
       background = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(background >= 0.0))
@@ -958,6 +1046,7 @@ void PairSPH3D::init_style()
   own_built = F_step = F_built = -1;
   if (!own_list) ensure_boundary_exclusions();
   fill_unset_density();
+  find_gravity();
 
   any_viscosity = 0;
   for (int i = 1; i <= ntypes; i++)
@@ -972,6 +1061,31 @@ void PairSPH3D::init_style()
   }
   sorted_at = -1;
   entries_at = -1;
+}
+
+/* ----------------------------------------------------------------------
+   the scene's gravity: the acceleration vector of the fix gravity that acts
+   on fluid particles (read through the pointer at each use: fix gravity
+   sets it in its own init, after this, and again each step when it varies)
+------------------------------------------------------------------------- */
+
+void PairSPH3D::find_gravity()
+{
+  gvec = nullptr;
+  int count = 0;
+  for (int m = 0; m < modify->nfix; m++) {
+    Fix *f = modify->fix[m];
+    if (strcmp(f->style, "gravity") != 0) continue;
+    int dim = 0;
+    const double *g = (const double *) f->extract("gvec", dim);
+    if (!g) continue;
+    if (!gvec) gvec = g;
+    count++;
+  }
+  if (count > 1 && comm->me == 0)
+    error->warning(FLERR, "pair_style sph3d: {} fix gravity found; the hydrostatic terms use the first", count);
+  if (ddiff > 0.0 && ddiff_form == DD_FOURTAKAS && !gvec && comm->me == 0)
+    error->warning(FLERR, "pair_style sph3d: ddiff_form fourtakas without a fix gravity is the Molteni form");
 }
 
 /* ----------------------------------------------------------------------
@@ -1071,12 +1185,13 @@ double PairSPH3D::init_one(int i, int j)
   if (kind[i] == FLUID && kind[j] == FLUID) nu_ij = 0.5 * (nu[i] + nu[j]);
   else if (kind[i] == FLUID) nu_ij = nu[i];
   else if (kind[j] == FLUID) nu_ij = nu[j];
-  kvisc_nu[i][j] = kvisc_nu[j][i] = kvisc * nu_ij;
+  const double nu_visc = (wall_slip && (kind[i] != FLUID || kind[j] != FLUID)) ? 0.0 : nu_ij;    // wall slip
+  kvisc_nu[i][j] = kvisc_nu[j][i] = kvisc * nu_visc;
   // 2 alpha cbar h (the 2 of 1/rhobar), and 2 delta h cbar between fluids only
   const double cbar = 0.5 * (c0[i] + c0[j]);
   avisc_pref[i][j] = avisc_pref[j][i] = 2.0 * avisc * cbar * h;
   ddiff_pref[i][j] = ddiff_pref[j][i] = (kind[i] == FLUID && kind[j] == FLUID) ? 2.0 * ddiff * h * cbar : 0.0;
-  nu_pair[i][j] = nu_pair[j][i] = nu_ij;
+  nu_pair[i][j] = nu_pair[j][i] = nu_visc;
   return KernelM5::support * h;
 }
 
@@ -1093,6 +1208,9 @@ void PairSPH3D::write_restart_settings(FILE *fp)
   fwrite(&background, sizeof(double), 1, fp);
   fwrite(&avisc, sizeof(double), 1, fp);
   fwrite(&ddiff, sizeof(double), 1, fp);
+  fwrite(&ddiff_form, sizeof(int), 1, fp);
+  fwrite(&wall_slip, sizeof(int), 1, fp);
+  fwrite(&wall_tension, sizeof(int), 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
@@ -1107,6 +1225,9 @@ void PairSPH3D::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &background, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &avisc, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &ddiff, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &ddiff_form, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &wall_slip, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &wall_tension, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
@@ -1117,6 +1238,9 @@ void PairSPH3D::read_restart_settings(FILE *fp)
   MPI_Bcast(&background, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&avisc, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&ddiff, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&ddiff_form, 1, MPI_INT, 0, world);
+  MPI_Bcast(&wall_slip, 1, MPI_INT, 0, world);
+  MPI_Bcast(&wall_tension, 1, MPI_INT, 0, world);
 }
 
 void PairSPH3D::write_restart(FILE *fp)
@@ -1172,7 +1296,7 @@ void *PairSPH3D::extract(const char *str, int &dim)
 
 double PairSPH3D::memory_usage()
 {
-  double bytes = Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+  double bytes = Pair::memory_usage() + 3.0 * nmax * sizeof(double);
   bytes += (own_ilist.capacity() + own_numneigh.capacity() + own_j.capacity() + own_first.capacity() +
             bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) * sizeof(int);
   bytes += own_firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity();

@@ -17,6 +17,7 @@ class PairSPH3D : public Pair {
   enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
   enum Viscosity { VISC_NONE = 0, VISC_MONAGHAN = 1, VISC_MORRIS = 2 };
   enum Options { OPT_AV = 1, OPT_DD = 2 };    // artificial viscosity, density diffusion
+  enum DiffusionForm { DD_MOLTENI = 1, DD_FOURTAKAS = 2 };
 
   PairSPH3D(class LAMMPS *);
   ~PairSPH3D() override;
@@ -45,7 +46,13 @@ class PairSPH3D : public Pair {
   static PairSPH3D *require(class LAMMPS *, const char *fixstyle, int groupbit = 0,
                             const char *groupname = nullptr);
   void continuity();          // Eq. (7) alone into atom->drho (owned particles)
+  // rho += dt drho of the owned particles in groupbit (Eqs. 7 and 13), with the
+  // floor rho >= rho0 on boundary particles unless 'walltension yes', then to ghosts
+  void update_density(double dt, int groupbit);
   void forward_density();     // rho of owned particles to their ghosts
+  // the gravity of the scene (fix gravity's acceleration vector, zero without
+  // one), valid after init; for the hydrostatic terms
+  const double *gravity() const { return gvec ? gvec : gzero; }
   int external_continuity;    // 1: a fix calls continuity(); compute() skips Eq. (7)
 
  protected:
@@ -57,6 +64,11 @@ class PairSPH3D : public Pair {
   int ordered;           // 1: summation in atom-ID order over a full list (reproducible)
   double background;     // background pressure added to the EOS
   double avisc, ddiff;   // artificial viscosity alpha, density diffusion delta (0: off)
+  int ddiff_form;        // DD_MOLTENI or DD_FOURTAKAS (hydrostatic density removed)
+  int wall_slip;         // 1: no viscous term between fluid and boundary particles
+  int wall_tension;      // 1: boundary densities may fall below rho0 (tension on the fluid)
+  const double *gvec;    // fix gravity's acceleration vector, or nullptr
+  double gzero[3];
   bigint sorted_at;      // neighbour build whose lists were last sorted
 
   int *kind;                       // per type: Kind
@@ -69,6 +81,9 @@ class PairSPH3D : public Pair {
 
   int nmax;
   double *press, *inv_rho;    // per particle (owned + ghost): p and 1/rho
+  double *ddk;                // per particle: rho/c^2 = rho drho/dp (hydrostatic diffusion)
+  void find_gravity();
+  void diffusion_state();
 
   // the pair lists the loops run over: LAMMPS's, or SPH3D's own (see build_own_list)
   struct Lists {
@@ -110,6 +125,7 @@ class PairSPH3D : public Pair {
   template <int EVFLAG, int VISC, int CONT, int OPTS> void dispatch_opts(int mode);
   template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void eval(const Lists &);
   template <int LIST, int DD> void continuity_eval(const Lists &);
+  template <int LIST> void continuity_form(const Lists &);
   void sort_neighbors();
 };
 

@@ -37,6 +37,21 @@ struct EOSMonaghan {
     }
     return B * (sg - 1.0) + pb;
   }
+
+  // rho / c^2 with c^2 = dp/drho = c0^2 (rho/rho0)^(gamma-1): the density
+  // change per unit of hydrostatic potential (drho = rho/c^2 g.dr)
+  inline double rho_over_c2(double rho) const
+  {
+    const double s = rho * inv_rho0;
+    const double c02 = B * gamma * inv_rho0;
+    if (igamma == 2) return rho0 / c02;
+    double sg = 1.0;
+    if (igamma > 2) {
+      for (int k = 2; k < igamma; ++k) sg *= s;
+      return rho0 / (c02 * sg);
+    }
+    return rho0 / c02 * std::pow(s, 2.0 - gamma);
+  }
 };
 
 }    // namespace SPH3D
