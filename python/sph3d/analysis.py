@@ -109,28 +109,64 @@ def kernel_W(r, h):
     return (a ** 4 - 5.0 * b ** 4 + 10.0 * c ** 4) / (20.0 * np.pi * h ** 3)
 
 
-def free_surface_height(pos, vol, x0, y0, h, zlo, zhi):
+def free_surface_height(pos, vol, x0, y0, h, zlo, zhi, mode="integral"):
     """Height of the free surface on the vertical line through (x0, y0) from
-    fluid particles (positions ``pos``, volumes m/rho ``vol``): the definition of
-    compute sph3d/probe's ``height`` (phi(z) = sum vol W >= 1/2, on a grid of
-    h/8 from zlo, refined linearly), for particle sets from any code (the
-    benchmarks apply it to LAMMPS's SPH package)."""
+    fluid particles (positions ``pos``, volumes m/rho ``vol``): the definitions
+    of compute sph3d/probe's ``height`` with phi(z) = sum vol W on a grid of
+    h/8: ``mode="integral"`` (its default) the wetted length zlo + int min(phi,
+    1) dz from zlo - 2.5h to zhi (trapezoidal), ``mode="top"`` the highest z
+    where phi >= 1/2 (grid from zlo, refined linearly). For particle sets from
+    any code (the benchmarks apply it to LAMMPS's SPH package)."""
+    if mode not in ("integral", "top"):
+        raise ValueError("mode must be 'integral' or 'top', got %r" % (mode,))
     pos = np.asarray(pos, dtype=float)
     vol = np.asarray(vol, dtype=float)
     dz = h / 8.0
-    ngrid = int(np.ceil((zhi - zlo) / dz)) + 1
-    zg = zlo + dz * np.arange(ngrid)
+    zbot = zlo - 2.5 * h if mode == "integral" else zlo
+    ngrid = int(np.ceil((zhi - zbot) / dz)) + 1
+    zg = zbot + dz * np.arange(ngrid)
     rh2 = (pos[:, 0] - x0) ** 2 + (pos[:, 1] - y0) ** 2
     near = rh2 < (2.5 * h) ** 2
     if not near.any():
         return 0.0
     r = np.sqrt(rh2[near][:, None] + (zg[None, :] - pos[near, 2][:, None]) ** 2)
     phi = (vol[near][:, None] * kernel_W(r, h)).sum(axis=0)
+    if mode == "integral":
+        f = np.minimum(phi, 1.0)
+        wet = float(np.sum(0.5 * dz * (f[:-1] + f[1:])))
+        return zlo + wet if wet > 0.0 else 0.0
     wet = np.nonzero(phi >= 0.5)[0]
     if len(wet) == 0:
         return 0.0
     g = wet[-1]
-    height = zlo + g * dz
+    height = zbot + g * dz
     if g + 1 < ngrid:
         height += dz * (phi[g] - 0.5) / (phi[g] - phi[g + 1])
     return float(height)
+
+
+def hanging_on_walls(pos, dr, walls, zfloor=0.0, near=1.5, beside=(2.0, 5.0), above=3.0):
+    """Fluid particles held on vertical walls: those within ``near`` dr of a
+    wall plane that sit more than ``above`` dr over the water beside them (the
+    highest fluid particle between ``beside`` dr from the same wall, within
+    1.5 dr along it; the floor ``zfloor`` where there is none).
+
+    ``walls``: (axis, position, inward sign) of each vertical wall plane, e.g.
+    (0, 0.0, +1) for a wall at x = 0 with the water at x > 0. Returns the
+    number of such particles and a boolean mask over ``pos``."""
+    pos = np.asarray(pos, dtype=float)
+    mask = np.zeros(len(pos), bool)
+    for axis, x0, sign in walls:
+        d = sign * (pos[:, axis] - x0)              # distance from the plane into the water
+        t = pos[:, 1 - axis]                        # the other horizontal coordinate
+        film = np.nonzero((d >= 0.0) & (d < near * dr))[0]
+        inner = (d >= beside[0] * dr) & (d < beside[1] * dr)
+        ti, zi = t[inner], pos[inner, 2]
+        order = np.argsort(ti)
+        ti, zi = ti[order], zi[order]
+        for k in film:
+            lo, hi = np.searchsorted(ti, [t[k] - 1.5 * dr, t[k] + 1.5 * dr])
+            level = zi[lo:hi].max() if hi > lo else zfloor
+            if pos[k, 2] > level + above * dr:
+                mask[k] = True
+    return int(mask.sum()), mask

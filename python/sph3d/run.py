@@ -31,8 +31,12 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     log (path), returncode. Raises RuntimeError with the log's end on failure."""
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
-    cmd = ["lmp", "-in", str(Path(deck).resolve()), "-log", log]
-    for k, v in (variables or {}).items():
+    deck = Path(deck).resolve()
+    cmd = ["lmp", "-in", str(deck), "-log", log]
+    variables = dict(variables or {})
+    # decks under examples/ include the shared pieces of examples/common
+    variables.setdefault("edir", str(deck.parent.parent))
+    for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe", "--bind-to", "none"] + cmd

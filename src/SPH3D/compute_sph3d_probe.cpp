@@ -1,16 +1,25 @@
 /* SPH3D: compute sph3d/probe.
 
-   Height of the free surface on a vertical line (x, y): the fluid volume
-   fraction phi(z) = sum_b (m_b/rho_b) W(|r - r_b|) over fluid particles b is 1
-   inside the fluid and falls to 1/2 at a flat free surface (half of the kernel
-   is covered), whatever the resolution; the height is the highest z of the line
-   where phi >= 1/2, found on a grid of spacing h/8 and refined linearly between
-   the two grid points that bracket 1/2. 0 when the line is dry.
+   Height of the free surface on a vertical line (x, y), from the fluid volume
+   fraction phi(z) = sum_b (m_b/rho_b) W(|r - r_b|) over fluid particles b: 1
+   inside the fluid, 1/2 at a flat free surface, whatever the resolution.
+     mode integral (default): the wetted length of the line, as a resistance-
+       wire gauge reads it, zlo + int min(phi, 1) dz from zlo - 2.5h (the kernel
+       tails of the water standing on the floor zlo) to zhi; a drop over the
+       line adds only its own volume-equivalent length;
+     mode top: the highest z where phi >= 1/2, refined linearly between the
+       two grid points that bracket 1/2 (a drop over the line reads as the
+       surface).
+   Both on a grid of spacing h/8; 0 when the line is dry.
 
-   Pressure at a point r: the Shepard interpolation
-     p(r) = sum_b V_b p_b W(|r - r_b|) / sum_b V_b W(|r - r_b|)
-   over fluid particles (V_b = m_b/rho_b, p_b from the EOS of pair sph3d), so a
-   probe on a wall face reads the fluid next to it. 0 when no fluid is within 2.5h.
+   Pressure at a point r_s, from the fluid with the hydrostatic correction
+   that makes it read the pressure at a wall (Adami, Hu, Adams 2012: the
+   normal pressure gradient at a wall at rest is rho g):
+     p(r_s) = sum_b V_b W_sb [p_b + rho_b g.(r_s - r_b)] / sum_b V_b W_sb,
+   V_b = m_b/rho_b, g the gravity of the scene (fix gravity). Without the
+   correction a point on a floor reads the fluid a kernel radius above it
+   (about 16 % low in a tank 0.3 m deep at dr = 2 cm); in the interior the
+   correction sums to zero by symmetry. 0 when no fluid is within 2.5h.
 
    Each rank sums its own particles; one MPI_Allreduce per evaluation. */
 
@@ -24,6 +33,7 @@
 #include "sph3d_kernel.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -33,7 +43,7 @@ using SPH3D::KernelM5;
 /* ---------------------------------------------------------------------- */
 
 ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), zlo(0.0), zhi(0.0), dz(0.0), pair(nullptr)
+    Compute(lmp, narg, arg), zlo(0.0), zhi(0.0), dz(0.0), mode(INTEGRAL), pair(nullptr)
 {
   int iarg = 3;
   int zset = 0;
@@ -50,6 +60,13 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
                         utils::numeric(FLERR, arg[iarg + 2], false, lmp),
                         utils::numeric(FLERR, arg[iarg + 3], false, lmp)});
       iarg += 4;
+    } else if (key == "mode") {
+      if (iarg + 2 > narg) error->all(FLERR, "compute sph3d/probe: 'mode' needs integral or top");
+      const std::string m = arg[iarg + 1];
+      if (m == "integral") mode = INTEGRAL;
+      else if (m == "top") mode = TOP;
+      else error->all(FLERR, "compute sph3d/probe: mode must be integral or top, got '{}'", m);
+      iarg += 2;
     } else if (key == "zrange") {
       if (iarg + 3 > narg) error->all(FLERR, "compute sph3d/probe: 'zrange' needs zlo zhi");
       zlo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -65,6 +82,15 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
   if (!zset) {
     zlo = domain->boxlo[2];
     zhi = domain->boxhi[2];
+  }
+  // every probe inside the simulation box
+  for (size_t k = 0; k < probes.size(); k++) {
+    const Probe &p = probes[k];
+    const double c[3] = {p.x, p.y, p.z};
+    for (int d = 0; d < (p.height ? 2 : 3); d++)
+      if (!(c[d] >= domain->boxlo[d] && c[d] <= domain->boxhi[d]))
+        error->all(FLERR, "compute sph3d/probe: {} probe {} at {} = {} is outside the box ({} to {})",
+                   p.height ? "height" : "pressure", k + 1, "xyz"[d], c[d], domain->boxlo[d], domain->boxhi[d]);
   }
   vector_flag = 1;
   size_vector = (int) probes.size();
@@ -87,6 +113,44 @@ void ComputeSPH3DProbe::init()
   int dim;
   const double h = *(double *) pair->extract("h", dim);
   dz = h / 8.0;
+  check_points();
+}
+
+/* ----------------------------------------------------------------------
+   a pressure probe inside a solid reads nothing physical: the boundary
+   particles' volume fraction there, sum_b V_b W over wall and fictitious
+   particles, is 1/2 on a flat wall face, up to about 3/4 in a concave corner
+   of two faces and 7/8 of three; above 0.9 the point is at least about h
+   inside the solid (checked when a run starts)
+------------------------------------------------------------------------- */
+
+void ComputeSPH3DProbe::check_points()
+{
+  int dim;
+  const double h = *(double *) pair->extract("h", dim);
+  const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
+  std::vector<double> frac(probes.size(), 0.0), all(probes.size());
+  double **x = atom->x;
+  const double *rho = atom->rho, *mass = atom->mass;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (pair->is_fluid(type[i]) || !(rho[i] > 0.0)) continue;
+    const double vol = mass[type[i]] / rho[i];
+    for (size_t k = 0; k < probes.size(); k++) {
+      const Probe &p = probes[k];
+      if (p.height) continue;
+      const double dx = x[i][0] - p.x, dy = x[i][1] - p.y, dzz = x[i][2] - p.z;
+      const double r2 = dx * dx + dy * dy + dzz * dzz;
+      if (r2 < cut2) frac[k] += vol * KernelM5::W(std::sqrt(r2), h);
+    }
+  }
+  MPI_Allreduce(frac.data(), all.data(), (int) frac.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (size_t k = 0; k < probes.size(); k++)
+    if (all[k] > 0.9)
+      error->all(FLERR,
+                 "compute sph3d/probe: pressure probe {} at ({}, {}, {}) is inside a solid (boundary particles "
+                 "fill {:.2f} of its kernel; a sensor on a wall face has about 0.5)",
+                 k + 1, probes[k].x, probes[k].y, probes[k].z, all[k]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -107,7 +171,9 @@ void ComputeSPH3DProbe::heights(std::vector<double> &out)
   int dim;
   const double h = *(double *) pair->extract("h", dim);
   const double cut = KernelM5::support * h, cut2 = cut * cut;
-  const int ngrid = (int) std::ceil((zhi - zlo) / dz) + 1;
+  // integral: from zlo - 2.5h, so that the kernel tails of water on the floor count
+  const double zbot = (mode == INTEGRAL) ? zlo - cut : zlo;
+  const int ngrid = (int) std::ceil((zhi - zbot) / dz) + 1;
   std::vector<int> lines;
   for (size_t k = 0; k < probes.size(); k++)
     if (probes[k].height) lines.push_back((int) k);
@@ -126,11 +192,11 @@ void ComputeSPH3DProbe::heights(std::vector<double> &out)
       const double rh2 = dx * dx + dy * dy;
       if (rh2 >= cut2) continue;
       const double half = std::sqrt(cut2 - rh2);
-      int g0 = (int) std::ceil((x[i][2] - half - zlo) / dz), g1 = (int) std::floor((x[i][2] + half - zlo) / dz);
+      int g0 = (int) std::ceil((x[i][2] - half - zbot) / dz), g1 = (int) std::floor((x[i][2] + half - zbot) / dz);
       if (g0 < 0) g0 = 0;
       if (g1 > ngrid - 1) g1 = ngrid - 1;
       for (int g = g0; g <= g1; g++) {
-        const double ddz = zlo + g * dz - x[i][2];
+        const double ddz = zbot + g * dz - x[i][2];
         phi[l * ngrid + g] += vol * KernelM5::W(std::sqrt(rh2 + ddz * ddz), h);
       }
     }
@@ -139,11 +205,18 @@ void ComputeSPH3DProbe::heights(std::vector<double> &out)
   for (size_t l = 0; l < lines.size(); l++) {
     const double *f = &all[l * ngrid];
     double height = 0.0;
-    for (int g = ngrid - 1; g >= 0; g--) {
-      if (f[g] >= 0.5) {
-        height = zlo + g * dz;
-        if (g + 1 < ngrid && f[g + 1] < 0.5) height += dz * (f[g] - 0.5) / (f[g] - f[g + 1]);
-        break;
+    if (mode == INTEGRAL) {
+      // trapezoidal rule over the grid (its end at zhi within dz/2 of zhi)
+      double wet = 0.0;
+      for (int g = 0; g + 1 < ngrid; g++) wet += 0.5 * dz * (std::min(f[g], 1.0) + std::min(f[g + 1], 1.0));
+      height = (wet > 0.0) ? zlo + wet : 0.0;
+    } else {
+      for (int g = ngrid - 1; g >= 0; g--) {
+        if (f[g] >= 0.5) {
+          height = zlo + g * dz;
+          if (g + 1 < ngrid && f[g + 1] < 0.5) height += dz * (f[g] - 0.5) / (f[g] - f[g + 1]);
+          break;
+        }
       }
     }
     out[lines[l]] = height;
@@ -163,6 +236,7 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
   if (points.empty()) return;
 
   const double *press = pair->particle_pressure();
+  const double *g = pair->gravity();
   std::vector<double> sums(2 * points.size(), 0.0), all(sums.size());
   double **x = atom->x;
   const double *rho = atom->rho, *mass = atom->mass;
@@ -176,7 +250,8 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
       const double r2 = dx * dx + dy * dy + dzz * dzz;
       if (r2 >= cut2) continue;
       const double w = vol * KernelM5::W(std::sqrt(r2), h);
-      sums[2 * k] += w * press[i];
+      // p_b + rho_b g.(r_s - r_b), r_s - r_b = -(dx, dy, dzz)
+      sums[2 * k] += w * (press[i] - rho[i] * (g[0] * dx + g[1] * dy + g[2] * dzz));
       sums[2 * k + 1] += w;
     }
   }

@@ -18,12 +18,15 @@ class ComputeSPH3DProbe : public Compute {
   void compute_vector() override;
 
  protected:
+  enum Mode { TOP = 0, INTEGRAL = 1 };
   struct Probe {
     int height;    // 1: height along the vertical line (x,y); 0: pressure at (x,y,z)
     double x, y, z;
   };
   std::vector<Probe> probes;
   double zlo, zhi, dz;    // search grid of the height probes
+  int mode;               // TOP or INTEGRAL (of the height probes)
+  void check_points();
   class PairSPH3D *pair;
   void heights(std::vector<double> &out);
   void pressures(std::vector<double> &out);
