@@ -1,10 +1,18 @@
 """Water at rest in a tank of wall + 3 fictitious layers under gravity
-(examples/tank, 0.2 m deep, dr = 2 cm, c0 = 10 sqrt(2 g d)) for 2 s.
-It must stay at rest: the largest particle speed stays below 5 % of
-sqrt(2 g d) = 1.98 m/s, i.e. 0.099 m/s (measured 2026-12-14: 0.034 m/s, the
-residual settling of the initial lattice; 0.037 m/s after the
-continuity/force reordering), and no fluid particle is ever
-outside the tank's inner faces (walls at x, y = 0, 0.2 and z = 0)."""
+(examples/tank with its default options: 0.4 x 0.4 m, 0.3 m deep, dr = 2 cm,
+c0 = 10 sqrt(2 g d), ddiff 0.1 in the hydrostatic (Fourtakas) form, every
+particle started hydrostatically) for 10 s on 2 ranks.
+
+- It stays at rest: the largest particle speed stays below 5 % of
+  sqrt(2 g d) = 2.43 m/s, i.e. 0.121 m/s (measured 2026-12-15: 0.094 m/s, the
+  settling of the initial cubic lattice), and the kinetic energy at 10 s is
+  below its largest value (it decays, it does not grow).
+- It holds its floor pressure: the floor sensor (compute sph3d/probe at the
+  wall) read over 0.1-s windows, as a pressure sensor integrates, stays within
+  2 % of rho0 g d for the whole 10 s (the issue's budget; measured 2026-12-15:
+  +0.1 % to +1.7 %, single 0.01-s samples within 2.2 %). With the Molteni form
+  the floor read 22 % low at 9.7 s (docs/validation/README.md).
+- Nothing leaves: every fluid particle stays inside the tank's faces."""
 
 import math
 
@@ -12,28 +20,28 @@ import numpy as np
 
 from conftest import EXAMPLES, read_dump_last, run_lmp
 
+D, L, G, RHO0 = 0.3, 0.4, 9.81, 1000.0
+
 
 def test_tank_at_rest(tmp_path):
     text = (EXAMPLES / "tank" / "in.tank").read_text().replace(
         "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
-    run_lmp(text, tmp_path, vars_={"nthermo": 100})
-    # thermo: step time max-speed min-z of the fluid, every 100 steps
-    log = (tmp_path / "log.lammps").read_text().splitlines()
-    i = next(k for k, l in enumerate(log) if l.split()[:2] == ["Step", "Time"])
-    rows = []
-    for l in log[i + 1:]:
-        if l.startswith("Loop time"):
-            break
-        rows.append([float(x) for x in l.split()])
-    rows = np.array(rows)
-    assert rows[-1, 1] >= 2.0
-    vmax = rows[:, 2].max()
-    print("largest fluid speed over 2 s: %.4g m/s" % vmax)
-    assert vmax < 0.05 * math.sqrt(2 * 9.81 * 0.2)
-    assert rows[:, 3].min() > 0.0  # never below the floor's wall plane
+    run_lmp(text, tmp_path, np_=2, vars_={"tend": 10.0})
+    a = np.loadtxt(tmp_path / "tank.pressures")     # time, floor, side wall, interior, corner, KE, max speed
+    assert a[-1, 0] > 10.0 - 0.011
+    vmax = a[:, 6].max()
+    print("largest fluid speed over 10 s: %.4g m/s" % vmax)
+    assert vmax < 0.05 * math.sqrt(2 * G * D)
+    assert a[-1, 5] < a[:, 5].max()
+    floor = a[:, 1] / (RHO0 * G * D) - 1.0
+    n = len(floor) // 10 * 10
+    windows = floor[:n].reshape(-1, 10).mean(axis=1)
+    print("floor pressure, 0.1-s means: %+.4f .. %+.4f; samples %+.4f .. %+.4f"
+          % (windows.min(), windows.max(), floor.min(), floor.max()))
+    assert np.all(np.abs(windows) < 0.02)
     s = read_dump_last(tmp_path / "tank.dump")
     fl = s["type"] == 1
     for c in ("x", "y"):
-        assert np.all((s[c][fl] > 0.0) & (s[c][fl] < 0.2))
+        assert np.all((s[c][fl] > 0.0) & (s[c][fl] < L))
     assert np.all(s["z"][fl] > 0.0)
-    assert fl.sum() == 9 * 9 * 9  # nothing lost: 9 x 9 lattice columns, 9 layers
+    assert fl.sum() == 20 * 20 * 15  # nothing lost: 20 x 20 columns, 15 layers
