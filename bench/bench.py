@@ -116,6 +116,8 @@ def run_lmp(deck, wd, variables, nprocs=1, timeout=None):
     wd = Path(wd)
     wd.mkdir(parents=True, exist_ok=True)
     cmd = ["lmp", "-in", str(deck), "-log", "log.lammps"]
+    variables = dict(variables)
+    variables.setdefault("edir", str(EXAMPLES))    # the decks' shared pieces (examples/common)
     for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]
     if nprocs > 1:

@@ -13,6 +13,7 @@ differ in the last bits); fast summation differs by round-off that the flow ampl
 (about 1e-8 after 1000 steps)."""
 
 import json
+from pathlib import Path
 import subprocess
 
 import pytest
@@ -65,17 +66,39 @@ def test_validate_parallel_quick(tmp_path):
 
 
 def test_validate_dambreak_quick(tmp_path):
-    """MARIN dam break, quick = dr 8 cm, 0.6 s (11k particles, 1080 fluid).
-    Nothing lost or through a wall at any sampled time (every 0.01 s), no NaN.
-    Front arrival at H2 (first height above 2 cm): measured 0.368 s; the coarse
-    front is one particle thick, so it is late: 0.54 s at dr = 8 cm, 0.455 s at
-    6 cm, 0.42 s at 4 cm (2026-12-14) -- the bound 0.25 s only catches a broken
-    front (no arrival, or one through a wall)."""
+    """MARIN dam break, quick = dr 8 cm, 1.2 s: past the impact on the box (the
+    front reaches it at about 0.45 s) and the run-up on the end wall. 1,365 fluid
+    particles (15 x 13 x 7 whole cells of the 1.228 x 1 x 0.55 m block).
+    Nothing lost or through a wall at any sampled time (every 0.01 s), no NaN,
+    no water hanging on the walls, the water's volume the block's within 1 %.
+    Front arrival at H2 (wetted length above 2 cm): measured 0.368 s; the coarse
+    front is one particle thick, so it is late (0.54 s at dr = 8 cm,
+    2026-12-14) -- the bound 0.25 s only catches a broken front (no arrival, or
+    one through a wall). The summary has every probe's figures under its name."""
     res, _ = validate("dambreak", tmp_path, "--np", "2")
     c = res["checks"]
-    assert c["fluid_count_min"] == c["fluid_count_max"] == res["fluid_particles"] == 1080
+    assert res["tend"] >= 1.2 - 1e-9
+    assert c["fluid_count_min"] == c["fluid_count_max"] == res["fluid_particles"] == 15 * 13 * 7
     assert c["inside_walls_max"] == 0 and not c["nan"]
+    assert abs(res["fluid_volume"] / res["fluid_volume_physical"] - 1) < 0.01
+    assert c["hanging_reservoir_max"] == 0 and all(h["count"] == 0 for h in c["hanging_on_walls"])
+    assert len(c["hanging_on_walls"]) >= 2
     assert res["H2"]["arrival"] is not None
     assert 0.0 < res["H2"]["arrival_error"] < 0.25
-    assert res["H4"]["rms_0_2.5"] < 0.03    # the reservoir level: measured 0.015 m over 0-0.6 s
+    assert res["H4"]["rms_0_2.5"] < 0.03    # the reservoir level: measured 0.015 m over 0-0.6 s (2026-12-14)
+    for name in ("H1", "H2", "H3", "H4"):
+        assert set(res[name]) >= {"rms_0_2.5", "rms_2.5_6", "lag_2.5_6", "arrival"}, name
+    for name in ("P%d" % k for k in range(1, 9)):
+        assert set(res[name]) >= {"peak", "peak_time", "peak_5ms", "mean_1_2.5"}, name
+    for name in ("H2", "H4"):
+        assert res[name]["measured"] is not None
+    for name in ("P1", "P2"):
+        assert res[name]["measured"]["peak_5ms"] > 1000.0     # the measured impact (about 9 kPa at P1)
+    # the impact reaches the box face: P1 rises well above the water's static head there
+    assert res["P1"]["peak_5ms"] > 1000.0
+    # the probe files: time first, then H1..H4 / P1..P8
+    assert Path(res["files"]["heights"]).read_text().splitlines()[1].split()[1:] == \
+        ["time"] + ["c_heights[%d]" % k for k in range(1, 5)]
+    assert Path(res["files"]["pressures"]).read_text().splitlines()[1].split()[1:] == \
+        ["time"] + ["c_press[%d]" % k for k in range(1, 9)]
     assert len(res["files"]["snapshots"]) >= 2

@@ -320,7 +320,7 @@ def write_json(res, path):
 # ---------------------------------------------------------------------------
 # the MARIN dam break with a box (§8)
 
-DAMBREAK_SIZES = {"quick": {"dr": 0.08, "tend": 0.6}, "default": {"dr": 0.04, "tend": 6.0},
+DAMBREAK_SIZES = {"quick": {"dr": 0.08, "tend": 1.2}, "default": {"dr": 0.04, "tend": 6.0},
                   "paper": {"dr": 0.55 / 30, "tend": 6.0}}
 MARIN_CSV = EXAMPLES / "dambreak" / "marin_water_height_H2_H4.csv"
 
@@ -440,7 +440,8 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
     measured_h = {"H2": h2e, "H4": h4e}
     measured_p = {"P1": p1e, "P2": p2e}
     ts = hts[:, 0]
-    out = {"case": "dambreak", "size": size, "dr": cfg["dr"], "ranks": nprocs, "machine": machine(),
+    dr = float(variables["dr"])
+    out = {"case": "dambreak", "size": size, "dr": dr, "ranks": nprocs, "machine": machine(),
            "tend": float(ts[-1]), "wall_s": res["wall_s"], "steps": res["steps"], "options": variables}
     loop, procs, steps, natoms = _loop_time(res["log"])
     out.update({"particles": natoms, "fluid_particles": int(chk[0, 1]), "steps": steps, "loop_s": loop})
@@ -465,7 +466,7 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
                 out[name]["mean_1_2.5_error"] = out[name]["mean_1_2.5"] / meas["mean_1_2.5"] - 1.0
         else:
             out[name]["measured"] = None
-    hang = hanging_counts(wd / "dambreak.fluid.dump", cfg["dr"]) if (wd / "dambreak.fluid.dump").exists() else []
+    hang = hanging_counts(wd / "dambreak.fluid.dump", dr) if (wd / "dambreak.fluid.dump").exists() else []
     out["checks"] = {"fluid_count_min": int(chk[:, 1].min()), "fluid_count_max": int(chk[:, 1].max()),
                      "inside_walls_max": int(chk[:, 2].max()), "above_roof_max": int(chk[:, 3].max()),
                      "hanging_reservoir_max": int(chk[:, 4].max()),
