@@ -96,6 +96,8 @@ CASES = [
     (dict(extra="compute p all sph3d/probe height 0.5 0.5 mode median"),
      "compute sph3d/probe: mode must be integral or top, got 'median'"),
     (dict(extra="compute p all sph3d/probe height 0.5 0.5 mode"), "compute sph3d/probe: 'mode' needs integral or top"),
+    (dict(extra="compute p all sph3d/probe pressure 0.5 0.5 0.5 extrapolate linear"),
+     "compute sph3d/probe: extrapolate must be hydrostatic or dynamic, got 'linear'"),
     (dict(extra="compute p all sph3d/probe pressure 0.5 0.5 1.5"),
      "compute sph3d/probe: pressure probe 1 at z = 1.5 is outside the box (0 to 1)"),
     (dict(extra="compute p all sph3d/probe height 0.5 0.5 height -0.2 0.5"),

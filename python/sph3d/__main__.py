@@ -23,7 +23,8 @@ def main(argv=None):
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
     a = ap.parse_args(argv)
     run, plot = CASES[a.case]
-    nprocs = a.np or {"parallel": 4, "dambreak": __import__("os").cpu_count() or 1}.get(a.case, 1)
+    ncores = __import__("os").cpu_count() or 1
+    nprocs = a.np or {"parallel": 4, "dambreak": ncores, "tank": ncores}.get(a.case, 1)
     work = Path(a.workdir) if a.workdir else Path(tempfile.mkdtemp(prefix="sph3d-%s-" % a.case))
     print("sph3d validate %s --size %s: runs in %s" % (a.case, a.size, work), file=sys.stderr)
     if a.case == "poiseuille":

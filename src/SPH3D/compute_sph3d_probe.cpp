@@ -12,14 +12,17 @@
        surface).
    Both on a grid of spacing h/8; 0 when the line is dry.
 
-   Pressure at a point r_s, from the fluid with the hydrostatic correction
-   that makes it read the pressure at a wall (Adami, Hu, Adams 2012: the
-   normal pressure gradient at a wall at rest is rho g):
-     p(r_s) = sum_b V_b W_sb [p_b + rho_b g.(r_s - r_b)] / sum_b V_b W_sb,
-   V_b = m_b/rho_b, g the gravity of the scene (fix gravity). Without the
-   correction a point on a floor reads the fluid a kernel radius above it
-   (about 16 % low in a tank 0.3 m deep at dr = 2 cm); in the interior the
-   correction sums to zero by symmetry. 0 when no fluid is within 2.5h.
+   Pressure at a point r_s, each fluid particle's pressure carried to r_s by
+   the momentum equation, grad p = rho (g - a) (inviscid; after Adami, Hu,
+   Adams 2012, whose wall pressure uses the same balance):
+     p(r_s) = sum_b V_b W_sb [p_b + rho_b (g - a_b).(r_s - r_b)] / sum_b V_b W_sb,
+   V_b = m_b/rho_b, g the gravity of the scene (fix gravity), a_b = f_b/m_b
+   the particle's acceleration (extrapolate dynamic, the default) or 0
+   (extrapolate hydrostatic). So a sensor on a wall reads the pressure at the
+   wall: the plain Shepard sum reads the fluid a kernel radius away (16 % low
+   on the floor of a tank 0.3 m deep at dr = 2 cm, more at a stagnation
+   point); in the interior the correction sums to about zero by symmetry.
+   0 when no fluid is within 2.5h.
 
    Each rank sums its own particles; one MPI_Allreduce per evaluation. */
 
@@ -43,7 +46,7 @@ using SPH3D::KernelM5;
 /* ---------------------------------------------------------------------- */
 
 ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), zlo(0.0), zhi(0.0), dz(0.0), mode(INTEGRAL), pair(nullptr)
+    Compute(lmp, narg, arg), zlo(0.0), zhi(0.0), dz(0.0), mode(INTEGRAL), dynamic(1), pair(nullptr)
 {
   int iarg = 3;
   int zset = 0;
@@ -66,6 +69,13 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
       if (m == "integral") mode = INTEGRAL;
       else if (m == "top") mode = TOP;
       else error->all(FLERR, "compute sph3d/probe: mode must be integral or top, got '{}'", m);
+      iarg += 2;
+    } else if (key == "extrapolate") {
+      if (iarg + 2 > narg) error->all(FLERR, "compute sph3d/probe: 'extrapolate' needs hydrostatic or dynamic");
+      const std::string m = arg[iarg + 1];
+      if (m == "hydrostatic") dynamic = 0;
+      else if (m == "dynamic") dynamic = 1;
+      else error->all(FLERR, "compute sph3d/probe: extrapolate must be hydrostatic or dynamic, got '{}'", m);
       iarg += 2;
     } else if (key == "zrange") {
       if (iarg + 3 > narg) error->all(FLERR, "compute sph3d/probe: 'zrange' needs zlo zhi");
@@ -238,12 +248,16 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
   const double *press = pair->particle_pressure();
   const double *g = pair->gravity();
   std::vector<double> sums(2 * points.size(), 0.0), all(sums.size());
-  double **x = atom->x;
+  double **x = atom->x, **f = atom->f;
   const double *rho = atom->rho, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
     const double vol = mass[type[i]] / rho[i];
+    // grad p / rho = g - a: g alone (hydrostatic), or with the particle's acceleration f/m
+    double ge[3] = {g[0], g[1], g[2]};
+    if (dynamic)
+      for (int d = 0; d < 3; d++) ge[d] -= f[i][d] / mass[type[i]];
     for (size_t k = 0; k < points.size(); k++) {
       const Probe &p = probes[points[k]];
       const double dx = x[i][0] - p.x, dy = x[i][1] - p.y, dzz = x[i][2] - p.z;
@@ -251,7 +265,7 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
       if (r2 >= cut2) continue;
       const double w = vol * KernelM5::W(std::sqrt(r2), h);
       // p_b + rho_b g.(r_s - r_b), r_s - r_b = -(dx, dy, dzz)
-      sums[2 * k] += w * (press[i] - rho[i] * (g[0] * dx + g[1] * dy + g[2] * dzz));
+      sums[2 * k] += w * (press[i] - rho[i] * (ge[0] * dx + ge[1] * dy + ge[2] * dzz));
       sums[2 * k + 1] += w;
     }
   }

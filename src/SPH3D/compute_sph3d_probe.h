@@ -26,6 +26,7 @@ class ComputeSPH3DProbe : public Compute {
   std::vector<Probe> probes;
   double zlo, zhi, dz;    // search grid of the height probes
   int mode;               // TOP or INTEGRAL (of the height probes)
+  int dynamic;            // 1: the pressure extrapolation uses rho (g - a_b), a_b = f_b/m_b
   void check_points();
   class PairSPH3D *pair;
   void heights(std::vector<double> &out);
