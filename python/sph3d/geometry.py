@@ -94,13 +94,14 @@ def _segments_intersect(p, q):
 
 
 class Profile:
-    """A wall of the x-z plane, extruded along y: a polyline (x_k, z_k) with
-    x increasing or not (any curve that does not cross itself), the solid on
-    the ``solid`` side ("below": to the right of the direction of travel when
-    x increases, i.e. under a floor; "above": over a roof). ``periodic``: the
-    polyline spans one period [x0, x1) of a periodic direction."""
+    """A wall of the x-z plane, extruded along y: a polyline (x_k, z_k) that
+    does not cross itself, the solid on the ``solid`` side of it: "below" (to
+    the right of the direction of travel, i.e. under a floor drawn towards
+    +x), "above" (to the left: over a roof drawn towards +x), or for a closed
+    curve (``closed=True``, drawn counter-clockwise) "inside" or "outside".
+    ``periodic``: the polyline spans one period of the periodic x direction."""
 
-    def __init__(self, points, solid="below", periodic=False, period=None):
+    def __init__(self, points, solid="below", periodic=False, period=None, closed=False):
         p = np.asarray(points, dtype=float)
         if p.ndim != 2 or p.shape[1] != 2 or len(p) < 2:
             raise GeometryError("a profile needs at least 2 points (x, z), got shape %s" % (p.shape,))
@@ -108,10 +109,19 @@ class Profile:
             raise GeometryError("a profile's points must be finite numbers")
         if np.any(np.hypot(*np.diff(p, axis=0).T) == 0.0):
             raise GeometryError("a profile has two equal consecutive points")
-        if solid not in ("below", "above"):
+        if closed:
+            if solid not in ("inside", "outside"):
+                raise GeometryError("the solid of a closed profile must be 'inside' or 'outside', got %r" % (solid,))
+            area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+            if area < 0:       # clockwise: reverse, so that inside is on the left
+                p = p[::-1].copy()
+            p = np.vstack([p, p[:1]])
+            solid = "above" if solid == "inside" else "below"    # inside = left of travel
+        elif solid not in ("below", "above"):
             raise GeometryError("solid must be 'below' or 'above', got %r" % (solid,))
-        if _segments_intersect(p, periodic):
+        if _segments_intersect(p, periodic or closed):
             raise GeometryError("the profile crosses itself")
+        self.closed = closed
         self.p = p
         self.solid = solid
         self.periodic = periodic
@@ -121,6 +131,12 @@ class Profile:
     def from_function(cls, f, x0, x1, solid="below", periodic=False, n=4001):
         x = np.linspace(x0, x1, n)
         return cls(np.c_[x, f(x)], solid=solid, periodic=periodic, period=(x1 - x0) if periodic else None)
+
+    @classmethod
+    def circle(cls, xc, zc, radius, solid="inside", n=2000):
+        """A circle of the x-z plane (a cylinder along y)."""
+        th = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+        return cls(np.c_[xc + radius * np.cos(th), zc + radius * np.sin(th)], solid=solid, closed=True)
 
     @classmethod
     def flat(cls, z, x0, x1, solid="below", periodic=False):
@@ -176,14 +192,16 @@ class Profile:
         the offset folds, behind a convex corner) are dropped; where the
         offset stretches (behind a concave corner) it is resampled, so no gap
         wider than dr opens."""
-        p = self.p
+        p = self.p[:-1] if self.closed else self.p
         d = np.gradient(p, axis=0)
-        if self.periodic and len(p) > 2:
+        if self.closed:
+            d = 0.5 * (np.roll(p, -1, axis=0) - np.roll(p, 1, axis=0))
+        elif self.periodic and len(p) > 2:
             d[0] = d[-1] = (p[1] - p[0]) + (p[-1] - p[-2])
         t = d / np.hypot(d[:, 0], d[:, 1])[:, None]
         n_fluid = np.c_[-t[:, 1], t[:, 0]] * (1.0 if self.solid == "below" else -1.0)
         q = p - depth * n_fluid
-        keep = self.distance(q[:, 0], q[:, 1]) < -depth + 1e-6 * dr
+        keep = self.distance(q[:, 0], q[:, 1]) < -depth + 0.05 * dr    # folded points come much closer
         q = q[keep]
         if len(q) < 2:
             return np.zeros((0, 2))
@@ -196,10 +214,14 @@ class Profile:
                 continue
             qq = q[idx]
             s = np.r_[0.0, np.cumsum(np.hypot(*np.diff(qq, axis=0).T))]
-            if self.periodic and len(pieces) == 1:
-                L = s[-1] + np.hypot(*(qq[0] + [self.period, 0.0] - qq[-1]))
+            if (self.periodic or self.closed) and len(pieces) == 1:
+                shift = [self.period, 0.0] if self.periodic else [0.0, 0.0]
+                L = s[-1] + np.hypot(*(qq[0] + shift - qq[-1]))
                 m = max(1, int(round(L / dr)))
                 ss = (np.arange(m) + 0.5) * L / m
+                if self.closed:    # the closing stretch, from the last point back to the first
+                    qq = np.vstack([qq, qq[:1]])
+                    s = np.r_[s, L]
                 ss = ss[ss <= s[-1]]
             else:
                 m = max(1, int(round(s[-1] / dr)))
@@ -225,12 +247,16 @@ def span_rows(span, dr):
     return int(round(n))
 
 
-def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zlo=None, zhi=None):
+def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zcells=None):
     """Wall, fictitious and fluid particles of a channel periodic in x (one
     period ``length``) and y (``span``, a multiple of dr) bounded by the
     profiles ``walls`` (a floor with solid below, a roof with solid above).
+    Fluid cells are dr x dr x dz with dz = dr, or with ``zcells=(z0, z1)``
+    dz = (z1 - z0)/round((z1 - z0)/dr) and cell faces on z0 and z1 (e.g. a
+    flat floor and a flat roof: the fluid then fills the height exactly).
     Returns a dict with ``x`` (N x 3), ``type`` (1 fluid, 2 wall, 3
-    fictitious), ``layer`` (-1 fluid, 0..layers), ``box`` and ``dr``."""
+    fictitious), ``layer`` (-1 fluid, 0..layers), ``box``, ``dr`` and
+    ``cell`` (the fluid cell's sizes)."""
     _check_dr(dr)
     ny = span_rows(span, dr)
     nx = length / dr
@@ -253,16 +279,21 @@ def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zlo=None, zh
             if len(Z):
                 zmin, zmax = min(zmin, Z.min()), max(zmax, Z.max())
     # fluid on the lattice of the channel's cells, clear of every wall
-    zlo = zmin if zlo is None else zlo
-    zhi = zmax if zhi is None else zhi
+    if zcells is None:
+        dz, z0 = dr, 0.0
+    else:
+        z0, z1 = zcells
+        if not (z1 > z0):
+            raise GeometryError("zcells needs z0 < z1, got %r" % (zcells,))
+        dz = (z1 - z0) / max(1, int(math.floor((z1 - z0) / dr + 0.5)))
     xs = (np.arange(nx) + 0.5) * dr
-    nz0, nz1 = int(math.floor(zlo / dr)), int(math.ceil(zhi / dr))
-    zs = (np.arange(nz0, nz1) + 0.5) * dr
+    nz0, nz1 = int(math.floor((zmin - z0) / dz)), int(math.ceil((zmax - z0) / dz))
+    zs = z0 + (np.arange(nz0, nz1) + 0.5) * dz
     XX, ZZ = np.meshgrid(xs, zs, indexing="ij")
     XX, ZZ = XX.ravel(), ZZ.ravel()
     ok = np.ones(len(XX), bool)
     for w in walls:
-        ok &= w.distance(XX, ZZ) >= clearance * dr - 1e-9 * dr
+        ok &= w.distance(XX, ZZ) >= clearance * min(dr, dz) - 1e-9 * dr
     XX, ZZ = XX[ok], ZZ[ok]
     X = np.repeat(XX, ny)
     Z = np.repeat(ZZ, ny)
@@ -273,7 +304,7 @@ def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zlo=None, zh
     x = np.vstack(pts)
     box = [[0.0, length], [0.0, span], [zmin - 0.5 * dr, zmax + 0.5 * dr]]
     return {"x": x, "type": np.concatenate(typ), "layer": np.concatenate(lay), "box": box, "dr": dr,
-            "periodic": (True, True, False)}
+            "cell": (dr, dr, dz), "periodic": (True, True, False)}
 
 
 def counts(scene):
@@ -283,8 +314,9 @@ def counts(scene):
 
 
 def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
-    """A LAMMPS data file for atom_style sph3d (columns id type rho x y z),
-    per-type masses rho0 dr^3, densities ``rho`` (default rho0)."""
+    """A LAMMPS data file for atom_style sph3d (columns id type rho x y z):
+    masses rho0 x the fluid's cell volume (type 1) and rho0 dr^3 (types 2, 3),
+    densities ``rho`` (default rho0)."""
     x, t = scene["x"], scene["type"]
     dr = scene["dr"]
     r = np.full(len(t), rho0) if rho is None else np.asarray(rho, float)
@@ -293,7 +325,9 @@ def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
              "%d atoms" % len(t), "3 atom types", "",
              "%.10g %.10g xlo xhi" % (xlo, xhi), "%.10g %.10g ylo yhi" % (ylo, yhi),
              "%.10g %.10g zlo zhi" % (zlo, zhi), "", "Masses", ""]
-    for k in (1, 2, 3):
+    cell = scene.get("cell", (dr, dr, dr))
+    lines.append("1 %.10g" % (rho0 * cell[0] * cell[1] * cell[2]))
+    for k in (2, 3):
         lines.append("%d %.10g" % (k, rho0 * dr ** 3))
     lines += ["", "Atoms # sph3d", ""]
     body = "\n".join("%d %d %.10g %.10g %.10g %.10g" % (i + 1, t[i], r[i], x[i, 0], x[i, 1], x[i, 2])
