@@ -7,6 +7,8 @@ MARIN (H2, H4, P1) and its run time.
 
     /usr/bin/python3 bench/dambreak_scan.py [--dr 0.04] [--np 2] [--only NAME ...]
         [--out docs/validation/dambreak_scan]
+    /usr/bin/python3 bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 ...
+        (the default options at each dr: OUT/convergence.json, rows added to what is there)
 
 Writes OUT/scan_<dr>.json (every run's validate summary without its series),
 OUT/scan_<dr>.md (the table) and OUT/scan_<dr>.png (error against run time).
@@ -115,9 +117,21 @@ def main():
     ap.add_argument("--only", nargs="*", default=None)
     ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "dambreak_scan"))
     ap.add_argument("--work", default=str(ROOT / "out" / "dambreak_scan"))
+    ap.add_argument("--convergence", nargs="*", type=float, default=None)
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
+    if a.convergence:
+        cpath = out / "convergence.json"
+        conv = json.loads(cpath.read_text()) if cpath.exists() else {}
+        for dr in a.convergence:
+            res = validate_dambreak("default", Path(a.work) / ("conv_%g" % dr), nprocs=a.np,
+                                    extra={"dr": dr, "snapshots": "no"})
+            res.pop("series", None)
+            conv["%g" % dr] = {"figures": figures(res), "summary": res}
+            print(dr, json.dumps(conv["%g" % dr]["figures"]), flush=True)
+            write_json(conv, cpath)
+        return
     tag = ("%g" % a.dr).replace(".", "p")
     jpath = out / ("scan_%s.json" % tag)
     rows = json.loads(jpath.read_text()) if jpath.exists() else {}

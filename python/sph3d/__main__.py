@@ -24,7 +24,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     run, plot = CASES[a.case]
     ncores = __import__("os").cpu_count() or 1
-    nprocs = a.np or {"parallel": 4, "dambreak": ncores, "tank": ncores}.get(a.case, 1)
+    nprocs = a.np or {"parallel": 4, "dambreak": ncores, "tank": ncores, "hill": ncores}.get(a.case, 1)
     work = Path(a.workdir) if a.workdir else Path(tempfile.mkdtemp(prefix="sph3d-%s-" % a.case))
     print("sph3d validate %s --size %s: runs in %s" % (a.case, a.size, work), file=sys.stderr)
     if a.case == "poiseuille":

@@ -334,3 +334,27 @@ def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
                      for i in range(len(t)))
     with open(path, "w") as fh:
         fh.write("\n".join(lines) + "\n" + body + "\n")
+
+
+def hill_scene(dr, span):
+    """The periodic hill's particles (shared/data/hill/README.md): the hill floor
+    and the flat roof at 3.035 H, one period 9 H in x, ``span`` in y (both
+    multiples of dr), fluid cells fitted to the height between the flat floor
+    and the roof."""
+    floor = Profile.from_function(hill_floor, 0.0, HILL_L, solid="below", periodic=True)
+    roof = Profile.flat(HILL_TOP, 0.0, HILL_L, solid="above", periodic=True)
+    return channel_scene([floor, roof], HILL_L, span, dr, zcells=(0.0, HILL_TOP))
+
+
+def hill_data(dr, span, path, rho0=1000.0):
+    """Write the periodic hill's data file (called by examples/hill/in.hill
+    through LAMMPS's python command on every rank: each writes its own copy and
+    renames it over ``path``, so a reader never sees a partial file)."""
+    import os
+    import tempfile
+    sc = hill_scene(float(dr), float(span))
+    fd, tmp = tempfile.mkstemp(prefix=".hill-", suffix=".data", dir=os.path.dirname(os.path.abspath(path)))
+    os.close(fd)
+    write_data(tmp, sc, rho0=float(rho0), title="periodic hill, span %g" % float(span))
+    os.replace(tmp, path)
+    return 0

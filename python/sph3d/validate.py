@@ -125,6 +125,17 @@ def observed_order(Ns, errs):
     return float(np.polyfit(x, y, 1)[0])
 
 
+def steady_orders(runs, tol=1e-3):
+    """Observed orders of the L2 error between consecutive resolutions that are
+    both steady (steady_change < tol, in u_max): [{N1, N2, order}]."""
+    out = []
+    for a, b in zip(runs, runs[1:]):
+        if a["steady_change"] < tol and b["steady_change"] < tol:
+            out.append({"N1": a["N"], "N2": b["N"],
+                        "order": float(np.log(a["l2"] / b["l2"]) / np.log(b["N"] / a["N"]))})
+    return out
+
+
 def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
     cfg = POISEUILLE_SIZES[size]
     forms = tuple(forms)
@@ -139,6 +150,8 @@ def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
             "l2": [r["l2"] for r in s], "linf": [r["linf"] for r in s],
             "force_error": [r["force_error"] for r in s],
             "observed_order_l2": observed_order(cfg["N"], [r["l2"] for r in s]),
+            # orders only between consecutive steady runs (profile change over the last tenth < 1e-3 u_max)
+            "pairwise_orders_steady": steady_orders(s),
             "transient_l2": [x["l2"] for x in transient[f]["samples"]],
         }
     finest = steady[forms[0]][-1]
@@ -599,3 +612,7 @@ def plot_tank(res, path):
 
 
 CASES["tank"] = (validate_tank, plot_tank)
+
+from .cases import hill as _hill  # noqa: E402
+
+CASES["hill"] = (_hill.validate_hill, _hill.plot_hill)

@@ -1,0 +1,225 @@
+"""The periodic hill (the paper's §7): examples/hill/in.hill against the
+Eulerian reference computed by tools/hill_reference.py (OpenFOAM, committed
+in examples/hill/reference/).
+
+    /usr/bin/python3 -m sph3d validate hill --size quick|default|paper --json F --plot F
+
+Figures, each from the SPH run's last tenth (the frames written there,
+averaged; chosen before any run):
+- stations: at the ten ERCOFTAC stations x/H, the fluid particles within dr of
+  the station (all rows across the span) binned by height above the local wall
+  in bins of dr; the RMS and largest difference of u/U_b from the reference
+  interpolated to the bins' heights; the spread across the span (the largest
+  standard deviation over the span rows of a bin, in U_b);
+- separation and reattachment on the lower wall: where the tangential
+  velocity of the fluid within 1.5 dr of the floor (binned in x by dr) changes
+  sign, as the reference finds them from its wall cells;
+- bulk: the held mean velocity against its target over the second half, and
+  the crest's bulk velocity (the flux through |x| < dr at the crest over 2.035 H)
+  against U_b;
+- steady_change: the largest change of the station profiles between the first
+  and the last frame of the last tenth, in U_b.
+"""
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from .. import geometry
+from ..run import EXAMPLES, run_deck
+
+H = geometry.HILL_H
+UB = 1.785e-3
+REFERENCE = EXAMPLES / "hill" / "reference"
+STATIONS = (0.05, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0)
+SIZES = {
+    # quick: a smoke run of make test (the flow is not yet steady at 300 s);
+    # default: dr = 2 mm (H/14), 1,500 s (about two viscous times H^2/nu... 1.9);
+    # paper: dr = 1 mm, 16 mm span, 700 s (the paper's 50,000 iterations at its step)
+    "quick": {"dr": 0.0035, "rows": 4, "tend": 300.0, "outdt": 10.0},
+    "default": {"dr": 0.002, "rows": 4, "tend": 1500.0, "outdt": 25.0},
+    "paper": {"dr": 0.001, "rows": 16, "tend": 700.0, "outdt": 10.0},
+}
+
+
+def read_frames(path):
+    """The dump's frames: list of (step, array id x y z vx vz sorted by id)."""
+    lines = Path(path).read_text().splitlines()
+    out = []
+    for i, l in enumerate(lines):
+        if l.startswith("ITEM: ATOMS"):
+            n = int(lines[i - 5])
+            step = int(lines[i - 7])
+            a = np.array([r.split() for r in lines[i + 1:i + 1 + n]], dtype=float)
+            out.append((step, a[np.argsort(a[:, 0])]))
+    return out
+
+
+def reference():
+    ref = json.loads((REFERENCE / "reference.json").read_text())
+    prof = np.loadtxt(REFERENCE / ("profiles_%s.csv" % ref["reference_mesh"]), delimiter=",")
+    return ref, prof
+
+
+def station_profiles(frames, dr, span):
+    """u/U_b binned by height above the wall at each station: {xH: (heights/H, mean, spread)}."""
+    out = {}
+    rows = max(1, int(round(span / dr)))
+    for s in STATIONS:
+        xs = s * H
+        zw = float(geometry.hill_floor(xs))
+        nb = int(np.ceil((geometry.HILL_TOP - zw) / dr))
+        sums = np.zeros(nb)
+        cnt = np.zeros(nb)
+        rowsum = np.zeros((nb, rows))
+        rowcnt = np.zeros((nb, rows))
+        for _, a in frames:
+            dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
+            m = np.abs(dx) < dr
+            k = np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+            r = np.clip((a[m, 2] / dr).astype(int), 0, rows - 1)
+            np.add.at(sums, k, a[m, 4])
+            np.add.at(cnt, k, 1)
+            np.add.at(rowsum, (k, r), a[m, 4])
+            np.add.at(rowcnt, (k, r), 1)
+        ok = cnt > 0
+        mean = sums[ok] / cnt[ok] / UB
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rm = rowsum / rowcnt / UB
+        spread = np.nanstd(np.where(rowcnt > 0, rm, np.nan), axis=1)[ok]
+        out[s] = ((np.arange(nb)[ok] + 0.5) * dr / H, mean, spread)
+    return out
+
+
+def wall_sign_changes(frames, dr):
+    """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it."""
+    floor = geometry.Profile.from_function(geometry.hill_floor, 0.0, geometry.HILL_L, periodic=True)
+    nb = int(round(geometry.HILL_L / dr))
+    sums = np.zeros(nb)
+    cnt = np.zeros(nb)
+    for _, a in frames:
+        x = np.mod(a[:, 1], geometry.HILL_L)
+        near = floor.distance(x, a[:, 3]) < 1.5 * dr
+        xn = x[near]
+        slope = np.gradient(geometry.hill_floor(np.r_[xn - 1e-5, xn + 1e-5]).reshape(2, -1), axis=0)[0] / 2e-5 \
+            if len(xn) else np.zeros(0)
+        ut = (a[near, 4] + a[near, 5] * slope) / np.sqrt(1 + slope ** 2)
+        k = np.clip((xn / dr).astype(int), 0, nb - 1)
+        np.add.at(sums, k, ut)
+        np.add.at(cnt, k, 1)
+    xc = (np.arange(nb) + 0.5) * dr
+    ok = cnt > 0
+    xc, ut = xc[ok], sums[ok] / cnt[ok]
+    sep = reat = None
+    for i in range(len(xc) - 1):
+        if sep is None and xc[i] < 0.5 * geometry.HILL_L and ut[i] > 0 >= ut[i + 1]:
+            sep = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
+        elif sep is not None and reat is None and ut[i] < 0 <= ut[i + 1]:
+            reat = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
+    return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB)
+
+
+def validate_hill(size, workdir, nprocs=2, extra=None):
+    cfg = SIZES[size]
+    dr = cfg["dr"]
+    span = cfg["rows"] * dr
+    wd = Path(workdir) / ("hill_%s" % size)
+    variables = {"dr": dr, "span": span, "tend": cfg["tend"], "outdt": cfg["outdt"]}
+    variables.update(extra or {})
+    res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=cfg["tend"], variables=variables)
+    frames = read_frames(wd / "hill.dump")
+    flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
+    t_end = flow[-1, 0]
+    steps = [s for s, _ in frames]
+    times = flow[:len(frames), 0] if len(flow) >= len(frames) else np.linspace(0, t_end, len(frames))
+    last = [f for f, t in zip(frames, times) if t >= 0.9 * t_end - 1e-9]
+    ref, rprof = reference()
+    prof = station_profiles(last, dr, span)
+    stations = []
+    for s in STATIONS:
+        hz, u, spread = prof[s]
+        rr = rprof[rprof[:, 0] == s]
+        ur = np.interp(hz, rr[:, 1], rr[:, 2])
+        inside = (hz >= rr[0, 1]) & (hz <= rr[-1, 1])
+        d = (u - ur)[inside]
+        stations.append({"xH": s, "rms_over_Ub": float(np.sqrt(np.mean(d ** 2))), "max_over_Ub": float(np.abs(d).max()),
+                         "span_spread_over_Ub": float(np.nanmax(spread)) if len(spread) else None,
+                         "height_over_H": hz.tolist(), "u_over_Ub": u.tolist()})
+    sep, reat, (xw, utw) = wall_sign_changes(last, dr)
+    first = station_profiles(last[:1], dr, span)
+    final = station_profiles(last[-1:], dr, span)
+    steady = max(float(np.abs(final[s][1][:min(len(final[s][1]), len(first[s][1]))] -
+                              first[s][1][:min(len(final[s][1]), len(first[s][1]))]).max()) for s in STATIONS)
+    half = flow[:, 0] >= 0.5 * t_end
+    umean_target = float(variables.get("umean", 1.2869e-3))
+    # crest flux from the dumps: particles within dr of the crest
+    qs = []
+    cell = None
+    log = Path(res["log"]).read_text()
+    for _, a in last:
+        dx = np.mod(a[:, 1] + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
+        m = np.abs(dx) < dr
+        qs.append(a[m, 4].sum())
+    vol = float(np.prod(geometry.hill_scene(dr, span)["cell"])) if cell is None else cell
+    crest = float(np.mean(qs)) * vol / (2 * dr * span * (geometry.HILL_TOP - H)) / UB
+    natoms = len(frames[0][1])
+    out = {"case": "hill", "size": size, "dr": dr, "span": span, "particles": None, "fluid_particles": natoms,
+           "steps": res["steps"], "ranks": nprocs, "wall_s": res["wall_s"], "tend": float(t_end),
+           "options": variables, "stations": stations,
+           "separation_xH": sep, "reattachment_xH": reat,
+           "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
+           "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
+           "crest_bulk_over_Ub": crest, "steady_change": steady,
+           "lost": natoms - min(len(a) for _, a in frames),
+           "reference": {"separation_xH": ref["separation_xH"], "reattachment_xH": ref["reattachment_xH"],
+                         "mesh": ref["reference_mesh"], "solver": ref["solver"],
+                         "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub")},
+           "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
+           "averaged_frames": len(last)}
+    import re
+    m = re.search(r"(\d+) atoms\n", log)
+    out["particles"] = int(m.group(1)) if m else None
+    return out
+
+
+def plot_hill(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ref, rprof = reference()
+    fig, ax = plt.subplots(2, 1, figsize=(12, 8))
+    x = np.linspace(0, geometry.HILL_L, 1000)
+    a = ax[0]
+    a.fill_between(x / H, 0, geometry.hill_floor(x) / H, color="0.8")
+    a.axhline(geometry.HILL_TOP / H, color="0.3")
+    scale = 0.8    # one U_b drawn as 0.8 H
+    for st in res["stations"]:
+        s = st["xH"]
+        zw = float(geometry.hill_floor(s * H)) / H
+        rr = rprof[rprof[:, 0] == s]
+        a.plot(s + scale * rr[:, 2], zw + rr[:, 1], "k-", lw=1)
+        a.plot(s + scale * np.array(st["u_over_Ub"]), zw + np.array(st["height_over_H"]), "C0.", ms=3)
+        a.axvline(s, color="0.85", lw=0.5, zorder=0)
+    a.set_aspect("equal")
+    a.set_xlabel("x/H")
+    a.set_ylabel("z/H")
+    a.set_title("u/U_b at the stations (one U_b = %.1f H): SPH3D dr = %g m (dots), OpenFOAM %s (lines); "
+                "separation %s / %.2f H, reattachment %s / %.2f H" % (
+                    scale, res["dr"], ref["reference_mesh"],
+                    "-" if res["separation_xH"] is None else "%.2f" % res["separation_xH"], ref["separation_xH"],
+                    "-" if res["reattachment_xH"] is None else "%.2f" % res["reattachment_xH"],
+                    ref["reattachment_xH"]), fontsize=8)
+    w = res["wall_velocity"]
+    ax[1].plot(w["x_over_H"], w["ut_over_Ub"], "C0-", lw=1, label="SPH3D, fluid within 1.5 dr of the floor")
+    ax[1].axhline(0, color="k", lw=0.5)
+    for v, c in ((ref["separation_xH"], "k"), (ref["reattachment_xH"], "k")):
+        ax[1].axvline(v, color=c, ls="--", lw=0.8)
+    ax[1].set_xlabel("x/H")
+    ax[1].set_ylabel("tangential velocity / U_b")
+    ax[1].legend(fontsize=8)
+    ax[1].set_title("near-wall velocity on the floor (dashed: the reference's separation and reattachment)",
+                    fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
