@@ -102,7 +102,8 @@ def plot(rows, path, dr):
             a.plot(f["wall_s"], e, "o")
             a.annotate("%s (lag %+.2f s)" % (name, f[key + " lag"]), (f["wall_s"], e), fontsize=7)
     for a, key in ((ax[0], "H2"), (ax[1], "H4")):
-        a.set_xlabel("run time (s), 6 s physical")
+        a.set_xlabel("run time (s), 6 s physical, 12,000 steps each (see the table: the 2026-12-15 scan shared "
+                     "the cores with other jobs)", fontsize=7)
         a.set_ylabel("%s RMS error over 0-6 s (m)" % key)
         a.set_title("%s, dr = %g m" % (key, dr), fontsize=9)
     fig.tight_layout()
@@ -146,7 +147,8 @@ def main():
             res.pop("series", None)
             rows[name] = {"options": extra, "figures": figures(res), "summary": res}
         except RuntimeError as e:
-            rows[name] = {"options": extra, "failed": str(e).splitlines()[-1][:200], "wall_s": time.time() - t0}
+            err = [l for l in str(e).splitlines() if "ERROR" in l] or str(e).splitlines()[-1:]
+            rows[name] = {"options": extra, "failed": err[0].strip()[:200], "wall_s": time.time() - t0}
         print(name, json.dumps(rows[name].get("figures", rows[name].get("failed"))), flush=True)
         write_json(rows, jpath)
     (out / ("scan_%s.md" % tag)).write_text(table(rows, a.dr))
