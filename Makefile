@@ -4,6 +4,7 @@
 #   make test    build, then run the test suite
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
+#   make hill-reference  the periodic hill's OpenFOAM reference (installs openfoam; about 13 min)
 #   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
 #                (about 55 min here, half of it the paper's full case); make bench PARTS="peer scaling"
 #                runs some parts only; make bench-history reruns the commits of the optimisations
@@ -16,7 +17,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo validate bench bench-history clean install
+.PHONY: all setup build test demo validate bench bench-history clean install hill-reference
 
 all: build
 
@@ -48,6 +49,15 @@ validate: build
 	  --json docs/validation/poiseuille/$(VSIZE)_morris.json --plot docs/validation/poiseuille/$(VSIZE)_morris.png; wait
 	$(PY) -W ignore -m sph3d validate parallel --size $(VSIZE) --np 4 \
 	  --json docs/validation/parallel/$(VSIZE).json --plot docs/validation/parallel/$(VSIZE).png
+	mkdir -p docs/validation/tank docs/validation/hill docs/validation/dambreak
+	$(PY) -W ignore -m sph3d validate tank --size $(VSIZE) --np $(NP) \
+	  --json docs/validation/tank/$(VSIZE).json --plot docs/validation/tank/$(VSIZE).png
+	$(PY) -W ignore -m sph3d validate hill --size $(VSIZE) --np $(NP) \
+	  --json docs/validation/hill/$(VSIZE).json --plot docs/validation/hill/$(VSIZE).png
+	$(PY) -W ignore bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 --np $(NP)
+
+hill-reference:
+	$(PY) tools/hill_reference.py --meshes 252x128 378x192
 
 PARTS ?= all
 bench: build
@@ -59,6 +69,8 @@ bench-history: build
 install: build
 	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d
 	install -m 644 python/sph3d/*.py $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
+	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/cases
+	install -m 644 python/sph3d/cases/*.py $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/cases/
 	install -m 755 $(BUILD)/libsph3d.so $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
 
 clean:

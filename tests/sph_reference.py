@@ -20,10 +20,13 @@ def dw(q):
 
 
 def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.1, form="monaghan",
-           alpha=0.0, delta=0.0):
+           alpha=0.0, delta=0.0, gravity=None):
     """Forces and density rates. Per-type arrays are indexed by type (1-based).
     alpha: Monaghan (1992) artificial viscosity; delta: Molteni-Colagrossi (2009)
-    density diffusion between fluid particles."""
+    density diffusion between fluid particles; with ``gravity`` (a vector) the
+    hydrostatic form (after Fourtakas et al. 2019): rho_a - rho_b less the
+    hydrostatic difference (rho/c^2)_ab g.r_ab, (rho/c^2) averaged over a, b
+    with c^2 = c0^2 (rho/rho0)^(gamma-1)."""
     n = len(x)
     p = np.array([rho0[t] * c0[t] ** 2 / gamma[t] * ((rho[i] / rho0[t]) ** gamma[t] - 1.0)
                   for i, t in enumerate(types)])                        # Eq. (2)
@@ -63,6 +66,10 @@ def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.
             drho[b] += ma * ur * F                                       # Eq. (7) / (13)
             if fluid[ta] and fluid[tb] and delta > 0:
                 lap = 2 * F * r * r / (r * r + (eta * h) ** 2)           # Laplacian weight
-                drho[a] += delta * h * cbar * (rho[a] - rho[b]) * lap * mb / rho[b]
-                drho[b] += delta * h * cbar * (rho[b] - rho[a]) * lap * ma / rho[a]
+                psi = rho[a] - rho[b]
+                if gravity is not None:
+                    k = [rho[i] / (c0[t] ** 2 * (rho[i] / rho0[t]) ** (gamma[t] - 1)) for i, t in ((a, ta), (b, tb))]
+                    psi -= 0.5 * (k[0] + k[1]) * (np.asarray(gravity) @ rab)
+                drho[a] += delta * h * cbar * psi * lap * mb / rho[b]
+                drho[b] -= delta * h * cbar * psi * lap * ma / rho[a]
     return f, drho
