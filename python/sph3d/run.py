@@ -51,9 +51,11 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     tail = []
     for line in proc.stdout:
         tail = (tail + [line])[-60:]
-        m = re.match(r"\s*Created (\d+) atoms", line) or re.match(r"\s*(\d+) atoms$", line.strip())
-        if m and "Created" in line:
+        m = re.match(r"\s*Created (\d+) atoms", line)
+        if m:
             particles += int(m.group(1))
+        elif re.match(r"^\s+(\d+) atoms$", line.rstrip("\n")):    # read_data: "  N atoms"
+            particles += int(line.split()[0])
         words = line.split()
         if words[:1] == ["Step"]:
             cols = words

@@ -529,6 +529,11 @@ def plot_dambreak(res, path):
                                           "-" if r["mean_1_2.5"] is None else "%.0f" % r["mean_1_2.5"],
                                           r["measured"]["mean_1_2.5"]), fontsize=8)
         a.set_ylabel("pressure (Pa)")
+        top = 2.5 * r["measured"]["peak_5ms"]
+        if max(s[name]) > top:    # the impact spike of the weakly compressible water: clipped, marked
+            a.set_ylim(-0.5 * r["measured"]["peak_5ms"], top)
+            a.annotate("SPH3D impact spike to %.0f kPa (clipped)" % (max(s[name]) / 1000),
+                       (s["tp"][int(np.argmax(s[name]))], 0.95 * top), fontsize=8, color="C0")
         a.legend(fontsize=8)
     for a in ax:
         a.set_xlim(0, xmax)

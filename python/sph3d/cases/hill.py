@@ -22,6 +22,7 @@ averaged; chosen before any run):
 """
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -131,8 +132,8 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     frames = read_frames(wd / "hill.dump")
     flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
     t_end = flow[-1, 0]
-    steps = [s for s, _ in frames]
-    times = flow[:len(frames), 0] if len(flow) >= len(frames) else np.linspace(0, t_end, len(frames))
+    # the dump and the flow file are written at the same sample times (fix sph3d/sample, outdt)
+    times = flow[:len(frames), 0]
     last = [f for f, t in zip(frames, times) if t >= 0.9 * t_end - 1e-9]
     ref, rprof = reference()
     prof = station_profiles(last, dr, span)
@@ -153,16 +154,13 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
                               first[s][1][:min(len(final[s][1]), len(first[s][1]))]).max()) for s in STATIONS)
     half = flow[:, 0] >= 0.5 * t_end
     umean_target = float(variables.get("umean", 1.2869e-3))
-    # crest flux from the dumps: particles within dr of the crest
+    # crest flux from the dumps: the fluid within dr of the crest, each particle its cell's volume
     qs = []
-    cell = None
-    log = Path(res["log"]).read_text()
     for _, a in last:
         dx = np.mod(a[:, 1] + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
-        m = np.abs(dx) < dr
-        qs.append(a[m, 4].sum())
-    vol = float(np.prod(geometry.hill_scene(dr, span)["cell"])) if cell is None else cell
-    crest = float(np.mean(qs)) * vol / (2 * dr * span * (geometry.HILL_TOP - H)) / UB
+        qs.append(a[np.abs(dx) < dr, 4].sum())
+    dz = geometry.HILL_TOP / int(np.floor(geometry.HILL_TOP / dr + 0.5))    # the fluid cells' height (hill_scene)
+    crest = float(np.mean(qs)) * dr * dr * dz / (2 * dr * span * (geometry.HILL_TOP - H)) / UB
     natoms = len(frames[0][1])
     out = {"case": "hill", "size": size, "dr": dr, "span": span, "particles": None, "fluid_particles": natoms,
            "steps": res["steps"], "ranks": nprocs, "wall_s": res["wall_s"], "tend": float(t_end),
@@ -177,8 +175,7 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
                          "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub")},
            "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
            "averaged_frames": len(last)}
-    import re
-    m = re.search(r"(\d+) atoms\n", log)
+    m = re.search(r"^\s+(\d+) atoms$", Path(res["log"]).read_text(), re.M)
     out["particles"] = int(m.group(1)) if m else None
     return out
 
