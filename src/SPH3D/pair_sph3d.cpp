@@ -896,9 +896,14 @@ void PairSPH3D::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "pair_style sph3d: keyword '{}' needs a value", key);
     if (key == "kvisc") {
-      kvisc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(kvisc > 0.0)) error->all(FLERR, "pair_style sph3d: kvisc must be > 0, got {}", arg[iarg + 1]);
-      kvisc_user = 1;
+      if (strcmp(arg[iarg + 1], "lattice") == 0) {
+        kvisc_user = 2;    // from the lattice sum at init (lattice_kvisc)
+      } else {
+        kvisc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(kvisc > 0.0))
+          error->all(FLERR, "pair_style sph3d: kvisc must be > 0 or lattice, got {}", arg[iarg + 1]);
+        kvisc_user = 1;
+      }
     } else if (key == "viscosity") {
       const std::string form = arg[iarg + 1];
       if (form == "monaghan") viscosity_form = VISC_MONAGHAN;
@@ -1028,6 +1033,7 @@ void PairSPH3D::init_style()
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
 
   if (!kvisc_user) kvisc = 4.0 * (domain->dimension + 2);    // 20 in 3-D (the paper's 16 is 2-D)
+  if (kvisc_user == 2) kvisc = lattice_kvisc();
 
   // a cutoff that reaches a particle's own periodic image means h is out of
   // scale with the box (often a unit mistake)
@@ -1061,6 +1067,42 @@ void PairSPH3D::init_style()
   }
   sorted_at = -1;
   entries_at = -1;
+}
+
+/* ----------------------------------------------------------------------
+   kvisc lattice: the K that makes the viscous term of Eq. (8) exact for a
+   quadratic velocity on the scene's lattice. For u_x = y^2 (nu lap u_x =
+   2 nu) at a particle of a simple cubic lattice of spacing dr, the term sums
+   to -(K nu/2) S with S = sum_b V_b F(r_b) x_b^2 y_b^2/(r_b^2 + eta^2),
+   F = W'(r)/r, V_b = dr^3; so K = -4/S (20 in the continuum limit; 21.5 at
+   h/dr = 1.2, docs/pair_sph3d.md). dr = (m/rho0)^(1/3) of the first fluid type.
+------------------------------------------------------------------------- */
+
+double PairSPH3D::lattice_kvisc()
+{
+  int t = 0;
+  for (int i = 1; i <= atom->ntypes && !t; i++)
+    if (kind[i] == FLUID) t = i;
+  const double dr = std::cbrt(atom->mass[t] / rho0[t]);
+  const double cut = KernelM5::support * h, eta2 = eta * eta * h * h;
+  const double inv_h = 1.0 / h, grad_pref = KernelM5::sigma3 * inv_h * inv_h * inv_h * inv_h;
+  const int n = (int) std::ceil(cut / dr);
+  double S = 0.0;
+  for (int i = -n; i <= n; i++)
+    for (int j = -n; j <= n; j++)
+      for (int k = -n; k <= n; k++) {
+        const double x = i * dr, y = j * dr, z = k * dr, r2 = x * x + y * y + z * z;
+        if (r2 == 0.0 || r2 >= cut * cut) continue;
+        S += dr * dr * dr * KernelM5::grad_over_r(r2, inv_h, grad_pref) * x * x * y * y / (r2 + eta2);
+      }
+  if (!(S < 0.0))
+    error->all(FLERR, "pair_style sph3d: kvisc lattice: no lattice neighbour within the support "
+               "(h = {} against the spacing {} of type {}'s mass)", h, dr, t);
+  const double K = -4.0 / S;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair sph3d: kvisc lattice = {:.6g} (h/dr = {:.4g}, dr = {:.6g} from type {})\n", K, h / dr,
+                   dr, t);
+  return K;
 }
 
 /* ----------------------------------------------------------------------

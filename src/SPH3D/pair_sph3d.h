@@ -59,7 +59,7 @@ class PairSPH3D : public Pair {
   double h;          // smoothing length
   double kvisc;      // K of the viscous term of Eq. (8)
   double eta;        // eta/h, regularisation of r^2 in the viscous term
-  int kvisc_user;    // 1 if K was given (else 4(d+2) at init)
+  int kvisc_user;    // 1 if K was given, 2 for kvisc lattice (else 4(d+2) at init)
   int viscosity_form;    // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
   int ordered;           // 1: summation in atom-ID order over a full list (reproducible)
   double background;     // background pressure added to the EOS
@@ -83,6 +83,7 @@ class PairSPH3D : public Pair {
   double *press, *inv_rho;    // per particle (owned + ghost): p and 1/rho
   double *ddk;                // per particle: rho/c^2 = rho drho/dp (hydrostatic diffusion)
   void find_gravity();
+  double lattice_kvisc();
   void diffusion_state();
 
   // the pair lists the loops run over: LAMMPS's, or SPH3D's own (see build_own_list)
