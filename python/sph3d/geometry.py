@@ -70,16 +70,17 @@ def hill_floor(x):
 # ---------------------------------------------------------------------------
 # walls as profiles of the x-z plane
 
-def _segments_intersect(p, q):
-    """Whether any two non-adjacent segments of the polyline p (n x 2) cross
-    (q: the same polyline closed, for periodic profiles: ignored here)."""
+def _segments_intersect(p, wraps):
+    """Whether any two non-adjacent segments of the polyline p (n x 2) cross;
+    ``wraps``: the last segment meets the first (closed or periodic), so that
+    pair counts as adjacent."""
     n = len(p) - 1
     a0, a1 = p[:-1], p[1:]
     for i in range(n):
         b0, b1 = a0[i + 2:], a1[i + 2:]
         if len(b0) == 0:
             continue
-        if i == 0 and q:
+        if i == 0 and wraps:
             b0, b1 = b0[:-1], b1[:-1]
         d = a1[i] - a0[i]
         e = b1 - b0
