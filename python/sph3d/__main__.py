@@ -19,6 +19,8 @@ def main(argv=None):
     v.add_argument("--json", required=True)
     v.add_argument("--plot", required=True)
     v.add_argument("--workdir", default=None, help="where the runs go (default: a temporary folder)")
+    v.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                   help="dambreak, hill: a deck variable to set (repeatable), e.g. --var avisc=0.01")
     v.add_argument("--forms", default="monaghan,morris",
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
     a = ap.parse_args(argv)
@@ -29,6 +31,9 @@ def main(argv=None):
     print("sph3d validate %s --size %s: runs in %s" % (a.case, a.size, work), file=sys.stderr)
     if a.case == "poiseuille":
         res = run(a.size, work, nprocs, forms=a.forms.split(","))
+    elif a.case in ("dambreak", "hill"):
+        extra = dict(kv.split("=", 1) for kv in a.var)
+        res = run(a.size, work, nprocs, extra=extra)
     else:
         res = run(a.size, work, nprocs)
     res["workdir"] = str(work)
