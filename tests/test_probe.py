@@ -12,8 +12,11 @@ answers (in-process LAMMPS, run 0: the state is exactly the one set).
   0.05 dr (the same lattice-sum budget); a drop of 8 particles over the line
   adds at most its volume-equivalent length (the diameter of a sphere of its
   volume, 2.48 dr), where mode top jumps to the drop;
-- pressure: with the hydrostatic density (the inverse of Eq. 2 for
-  p = rho0 g (d - z)) the Shepard-interpolated pressure at interior points equals
+- pressure (extrapolate hydrostatic: no fix gravity here, so the plain Shepard
+  sum; the free block's edges, a kernel radius from the points, carry the
+  truncated-kernel accelerations that the dynamic extrapolation would add; the
+  wall sensors in a tank at rest are tests/test_scene.py): with the hydrostatic
+  density (the inverse of Eq. 2 for p = rho0 g (d - z)) the interpolated pressure at interior points equals
   rho0 g (d - z) to 0.5 % of rho0 g d (a linear field, interpolated with the
   kernel's symmetric weights; the free surface and the walls are 2.5 h away)."""
 
@@ -42,7 +45,7 @@ set group all sph/rho v_rhoh
 pair_style sph3d {hfac * dr}
 pair_coeff 1 1 fluid {RHO0} {C0} 7 1e-6
 compute pr all sph3d/probe height 0.5 0.5 height 0.37 0.61 height 1.3 0.5 pressure 0.5 0.5 0.2 &
-        pressure 0.43 0.52 0.3 pressure 0.6 0.4 0.15 zrange 0 1.2 mode {mode}
+        pressure 0.43 0.52 0.3 pressure 0.6 0.4 0.15 zrange 0 1.2 mode {mode} extrapolate hydrostatic
 {extra}
 thermo_style custom step c_pr[1] c_pr[2] c_pr[3] c_pr[4] c_pr[5] c_pr[6]
 run 0
