@@ -43,6 +43,12 @@ CASES = [
      "pair_style sph3d: ddiff_form must be molteni or fourtakas, got 'antuono'"),
     (dict(pair_style="pair_style sph3d 0.03 wall free"), "pair_style sph3d: wall must be noslip or slip, got 'free'"),
     (dict(pair_style="pair_style sph3d 0.03 walltension 1"), "pair_style sph3d: walltension must be no or yes, got '1'"),
+    (dict(pair_style="pair_style sph3d 0.03 cavitation 100"),
+     "pair_style sph3d: cavitation pressure 100 must lie in (-14285.7, 0] for fluid type 1"),
+    (dict(pair_style="pair_style sph3d 0.03 cavitation -2e4"),
+     "pair_style sph3d: cavitation pressure -20000 must lie in (-14285.7, 0] for fluid type 1"),
+    (dict(pair_style="pair_style sph3d 0.03 cavitation inf"), "Expected floating point parameter instead of 'inf'"),
+    (dict(pair_style="pair_style sph3d 0.03 cavitation"), "pair_style sph3d: keyword 'cavitation' needs a value"),
     # pair_coeff arguments
     (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7"), "pair_coeff sph3d: kind fluid takes 7 arguments"),
     (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6 3"), "pair_coeff sph3d: kind fluid takes 7 arguments"),

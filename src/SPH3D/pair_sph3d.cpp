@@ -96,6 +96,8 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
 {
   ddiff_form = DD_MOLTENI;
   wall_slip = wall_tension = 0;
+  cavitation = 0.0;
+  has_cavitation = 0;
   gvec = nullptr;
   gzero[0] = gzero[1] = gzero[2] = 0.0;
   restartinfo = 1;
@@ -512,7 +514,11 @@ void PairSPH3D::diffusion_state()
 /* ----------------------------------------------------------------------
    rho^{n+1} = rho^n + dt drho/dt (Eqs. 7 and 13) for the owned particles of
    a group; boundary particles are held at rho >= rho0 (no tension: a wall
-   cannot pull on the water; docs/pair_sph3d.md) unless walltension yes.
+   cannot pull on the water; docs/pair_sph3d.md) unless walltension yes, and
+   with 'cavitation P' fluid particles at rho >= rho(P), where the equation
+   of state gives p = P (water cavitates: it holds no lower pressure; without
+   the floor, continuity lowers a diverging fragment's density without bound
+   and the pull m p/rho^2 of Eq. (8) grows as it falls, docs/pair_sph3d.md).
    Then the new densities go to the ghosts.
 ------------------------------------------------------------------------- */
 
@@ -526,7 +532,7 @@ void PairSPH3D::update_density(double dt, int groupbit)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     rho[i] += dt * drho[i];
-    if (!wall_tension && kind[type[i]] != FLUID && rho[i] < rho0[type[i]]) rho[i] = rho0[type[i]];
+    if (rho[i] < rho_floor[type[i]]) rho[i] = rho_floor[type[i]];
   }
   forward_density();
 }
@@ -874,7 +880,7 @@ void PairSPH3D::allocate()
 /* ----------------------------------------------------------------------
    pair_style sph3d h [viscosity monaghan|morris] [kvisc K] [eta E] [summation fast|ordered]
                       [background P] [avisc alpha] [ddiff delta] [ddiff_form molteni|fourtakas]
-                      [wall noslip|slip] [walltension no|yes]
+                      [wall noslip|slip] [walltension no|yes] [cavitation P]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -891,6 +897,8 @@ void PairSPH3D::settings(int narg, char **arg)
   avisc = ddiff = 0.0;
   ddiff_form = DD_MOLTENI;
   wall_slip = wall_tension = 0;
+  cavitation = 0.0;
+  has_cavitation = 0;
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -935,6 +943,9 @@ void PairSPH3D::settings(int narg, char **arg)
       if (how == "no") wall_tension = 0;
       else if (how == "yes") wall_tension = 1;
       else error->all(FLERR, "pair_style sph3d: walltension must be no or yes, got '{}'", how);
+    } else if (key == "cavitation") {
+      cavitation = utils::numeric(FLERR, arg[iarg + 1], false, lmp);    // checked in init_style
+      has_cavitation = 1;
     } else if (key == "background") {
       background = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(background >= 0.0))
@@ -1031,6 +1042,26 @@ void PairSPH3D::init_style()
     if (kind[i] == FLUID) nfluid++;
   }
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
+
+  // the density floors of update_density: rho0 on boundary types (unless
+  // walltension yes); on fluid types with cavitation P the density at which
+  // Eq. (2) gives p = P
+  rho_floor.assign(ntypes + 1, -HUGE_VAL);
+  for (int i = 1; i <= ntypes; i++) {
+    if (kind[i] != FLUID) {
+      if (!wall_tension) rho_floor[i] = rho0[i];
+    } else if (has_cavitation) {
+      const double s = 1.0 + (cavitation - eos[i].pb) / eos[i].B;
+      if (!(s > 0.0) || cavitation > eos[i].pb)
+        error->all(FLERR, "pair_style sph3d: cavitation pressure {} must lie in ({:.6g}, {:.6g}] for fluid "
+                   "type {} (the pressures of Eq. 2 from rho -> 0 to rho0)", cavitation, eos[i].pb - eos[i].B,
+                   eos[i].pb, i);
+      rho_floor[i] = rho0[i] * std::pow(s, 1.0 / eos[i].gamma);
+      if (comm->me == 0)
+        utils::logmesg(lmp, "pair sph3d: cavitation at p = {:.6g}: fluid type {} held at rho >= {:.6g}\n",
+                       cavitation, i, rho_floor[i]);
+    }
+  }
 
   if (!kvisc_user) kvisc = 4.0 * (domain->dimension + 2);    // 20 in 3-D (the paper's 16 is 2-D)
   if (kvisc_user == 2) kvisc = lattice_kvisc();
@@ -1253,6 +1284,8 @@ void PairSPH3D::write_restart_settings(FILE *fp)
   fwrite(&ddiff_form, sizeof(int), 1, fp);
   fwrite(&wall_slip, sizeof(int), 1, fp);
   fwrite(&wall_tension, sizeof(int), 1, fp);
+  fwrite(&cavitation, sizeof(double), 1, fp);
+  fwrite(&has_cavitation, sizeof(int), 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
@@ -1270,6 +1303,8 @@ void PairSPH3D::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &ddiff_form, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &wall_slip, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &wall_tension, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &cavitation, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &has_cavitation, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&h, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&kvisc, 1, MPI_DOUBLE, 0, world);
@@ -1283,6 +1318,8 @@ void PairSPH3D::read_restart_settings(FILE *fp)
   MPI_Bcast(&ddiff_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&wall_slip, 1, MPI_INT, 0, world);
   MPI_Bcast(&wall_tension, 1, MPI_INT, 0, world);
+  MPI_Bcast(&cavitation, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&has_cavitation, 1, MPI_INT, 0, world);
 }
 
 void PairSPH3D::write_restart(FILE *fp)

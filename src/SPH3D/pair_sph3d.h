@@ -47,7 +47,8 @@ class PairSPH3D : public Pair {
                             const char *groupname = nullptr);
   void continuity();          // Eq. (7) alone into atom->drho (owned particles)
   // rho += dt drho of the owned particles in groupbit (Eqs. 7 and 13), with the
-  // floor rho >= rho0 on boundary particles unless 'walltension yes', then to ghosts
+  // floor rho >= rho0 on boundary particles unless 'walltension yes' (fluid ones at
+  // the cavitation pressure with 'cavitation P'), then to ghosts
   void update_density(double dt, int groupbit);
   void forward_density();     // rho of owned particles to their ghosts
   // the gravity of the scene (fix gravity's acceleration vector, zero without
@@ -67,6 +68,9 @@ class PairSPH3D : public Pair {
   int ddiff_form;        // DD_MOLTENI or DD_FOURTAKAS (hydrostatic density removed)
   int wall_slip;         // 1: no viscous term between fluid and boundary particles
   int wall_tension;      // 1: boundary densities may fall below rho0 (tension on the fluid)
+  double cavitation;     // cavitation P: fluid densities held where Eq. (2) gives p >= P
+  int has_cavitation;
+  std::vector<double> rho_floor;    // per type: the floors of update_density (init_style)
   const double *gvec;    // fix gravity's acceleration vector, or nullptr
   double gzero[3];
   bigint sorted_at;      // neighbour build whose lists were last sorted

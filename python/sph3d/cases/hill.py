@@ -17,8 +17,13 @@ averaged; chosen before any run):
 - bulk: the held mean velocity against its target over the second half, and
   the crest's bulk velocity (the flux through |x| < dr at the crest over 2.035 H)
   against U_b;
-- steady_change: the largest change of the station profiles between the first
-  and the last frame of the last tenth, in U_b.
+- steady_change: the change of the station profiles between the means of the
+  first and the second half of the last tenth (RMS over a station's bins,
+  largest over the stations), in U_b; steady_change_frames: the largest bin
+  change between the tenth's first and last single frames (the first
+  definition: one frame carries the particle noise);
+- field: the last tenth's mean u/U_b binned in (x, z) by dr (the picture's
+  third panel: the recirculation).
 """
 
 import json
@@ -93,6 +98,24 @@ def station_profiles(frames, dr, span):
     return out
 
 
+def velocity_field(frames, dr):
+    """The mean u/U_b of the frames binned in (x, z) by cells of dr (averaged
+    over the span): {"x_over_H", "z_over_H", "u_over_Ub" (nz x nx, NaN where empty)}."""
+    nx = int(round(geometry.HILL_L / dr))
+    nz = int(np.ceil(geometry.HILL_TOP / dr))
+    sums = np.zeros((nz, nx))
+    cnt = np.zeros((nz, nx))
+    for _, a in frames:
+        i = np.clip((np.mod(a[:, 1], geometry.HILL_L) / dr).astype(int), 0, nx - 1)
+        k = np.clip((a[:, 3] / dr).astype(int), 0, nz - 1)
+        np.add.at(sums, (k, i), a[:, 4])
+        np.add.at(cnt, (k, i), 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = np.where(cnt > 0, sums / cnt / UB, np.nan)
+    return {"x_over_H": ((np.arange(nx) + 0.5) * dr / H).tolist(), "z_over_H": ((np.arange(nz) + 0.5) * dr / H).tolist(),
+            "u_over_Ub": [[None if not np.isfinite(v) else round(float(v), 5) for v in row] for row in u]}
+
+
 def wall_sign_changes(frames, dr):
     """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it."""
     floor = geometry.Profile.from_function(geometry.hill_floor, 0.0, geometry.HILL_L, periodic=True)
@@ -122,13 +145,18 @@ def wall_sign_changes(frames, dr):
 
 
 def validate_hill(size, workdir, nprocs=2, extra=None):
+    """Run the hill deck at a size; extra deck variables may change dr (the span
+    then stays the size's number of rows), span, tend and outdt too."""
     cfg = SIZES[size]
-    dr = cfg["dr"]
-    span = cfg["rows"] * dr
+    extra = dict(extra or {})
+    dr = float(extra.pop("dr", cfg["dr"]))
+    span = float(extra.pop("span", cfg["rows"] * dr))
+    tend = float(extra.pop("tend", cfg["tend"]))
+    outdt = float(extra.pop("outdt", cfg["outdt"]))
     wd = Path(workdir) / ("hill_%s" % size)
-    variables = {"dr": dr, "span": span, "tend": cfg["tend"], "outdt": cfg["outdt"]}
-    variables.update(extra or {})
-    res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=cfg["tend"], variables=variables)
+    variables = {"dr": dr, "span": span, "tend": tend, "outdt": outdt}
+    variables.update(extra)
+    res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=tend, variables=variables)
     frames = read_frames(wd / "hill.dump")
     flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
     t_end = flow[-1, 0]
@@ -148,10 +176,22 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
                          "span_spread_over_Ub": float(np.nanmax(spread)) if len(spread) else None,
                          "height_over_H": hz.tolist(), "u_over_Ub": u.tolist()})
     sep, reat, (xw, utw) = wall_sign_changes(last, dr)
-    first = station_profiles(last[:1], dr, span)
-    final = station_profiles(last[-1:], dr, span)
-    steady = max(float(np.abs(final[s][1][:min(len(final[s][1]), len(first[s][1]))] -
-                              first[s][1][:min(len(final[s][1]), len(first[s][1]))]).max()) for s in STATIONS)
+    def change(a, b):
+        # per station, over the bins both have: (largest, RMS) difference of u/U_b
+        out = []
+        for s in STATIONS:
+            n = min(len(a[s][1]), len(b[s][1]))
+            d = np.abs(a[s][1][:n] - b[s][1][:n])
+            out.append((float(d.max()), float(np.sqrt(np.mean(d ** 2)))))
+        return out
+    # steady_change: the mean profiles of the first and the second half of the
+    # last tenth (RMS over a station's bins, largest over the stations);
+    # steady_change_frames: the largest bin difference between its first and
+    # last frame (what was reported first; one frame carries the particle noise)
+    nh = max(1, len(last) // 2)
+    steady = max(c[1] for c in change(station_profiles(last[:nh], dr, span), station_profiles(last[nh:], dr, span)))
+    steady_frames = max(c[0] for c in change(station_profiles(last[:1], dr, span), station_profiles(last[-1:], dr, span)))
+    field = velocity_field(last, dr)
     half = flow[:, 0] >= 0.5 * t_end
     umean_target = float(variables.get("umean", 1.2869e-3))
     # crest flux from the dumps: the fluid within dr of the crest, each particle its cell's volume
@@ -168,7 +208,10 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
            "separation_xH": sep, "reattachment_xH": reat,
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
            "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
-           "crest_bulk_over_Ub": crest, "steady_change": steady,
+           "crest_bulk_over_Ub": crest, "steady_change": steady, "steady_change_frames": steady_frames,
+           "station_rms_mean_over_Ub": float(np.mean([st["rms_over_Ub"] for st in stations])),
+           "station_rms_max_over_Ub": float(max(st["rms_over_Ub"] for st in stations)),
+           "field": field,
            "lost": natoms - min(len(a) for _, a in frames),
            "reference": {"separation_xH": ref["separation_xH"], "reattachment_xH": ref["reattachment_xH"],
                          "mesh": ref["reference_mesh"], "solver": ref["solver"],
@@ -185,7 +228,7 @@ def plot_hill(res, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     ref, rprof = reference()
-    fig, ax = plt.subplots(2, 1, figsize=(12, 8))
+    fig, ax = plt.subplots(3, 1, figsize=(12, 11.5))
     x = np.linspace(0, geometry.HILL_L, 1000)
     a = ax[0]
     a.fill_between(x / H, 0, geometry.hill_floor(x) / H, color="0.8")
@@ -217,6 +260,19 @@ def plot_hill(res, path):
     ax[1].legend(fontsize=8)
     ax[1].set_title("near-wall velocity on the floor (dashed: the reference's separation and reattachment)",
                     fontsize=9)
+    f = res.get("field")
+    if f:
+        u = np.array([[np.nan if v is None else v for v in row] for row in f["u_over_Ub"]], dtype=float)
+        xh, zh = np.array(f["x_over_H"]), np.array(f["z_over_H"])
+        im = ax[2].pcolormesh(xh, zh, u, cmap="RdBu_r", vmin=-1.6, vmax=1.6, shading="nearest")
+        ax[2].contour(xh, zh, np.nan_to_num(u, nan=1.0), levels=[0.0], colors="k", linewidths=0.8)
+        ax[2].fill_between(x / H, 0, geometry.hill_floor(x) / H, color="0.8")
+        ax[2].set_aspect("equal")
+        ax[2].set_xlabel("x/H")
+        ax[2].set_ylabel("z/H")
+        ax[2].set_title("u/U_b, the last tenth's mean binned by dr (black: u = 0, the recirculation's edge)",
+                        fontsize=9)
+        fig.colorbar(im, ax=ax[2], shrink=0.6)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

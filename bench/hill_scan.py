@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""The periodic hill against its Eulerian reference at several resolutions and
+viscous forms: the convergence with dr and the error against run time
+(issue: three resolutions; K = 20, kvisc lattice and morris).
+
+    /usr/bin/python3 bench/hill_scan.py [--np 2] [--only NAME ...] [--out docs/validation/hill]
+
+Each run is `validate hill --size default` with the run's deck variables
+(1,500 s, 4 rows across the span, every other option the deck's). Writes
+OUT/scan.json (every run's summary without its field and profiles: those go to
+OUT/<name>.json with the picture OUT/<name>.png), OUT/scan.md (the table) and
+OUT/scan.png (station RMS against run time). Rows are added to what is there.
+"""
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT / "python"))
+
+from sph3d.cases.hill import plot_hill, validate_hill  # noqa: E402
+from sph3d.validate import write_json  # noqa: E402
+
+RUNS = {
+    "dr 3.5 mm, K 20": {"dr": 0.0035},
+    "dr 2.5 mm, K 20": {"dr": 0.0025},
+    "dr 2 mm, K 20": {"dr": 0.002},
+    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice"},
+    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris"},
+    "dr 2 mm, kvisc lattice": {"dr": 0.002, "kvisc": "lattice"},
+}
+
+
+def slug(name):
+    return name.replace(" ", "").replace(",", "_").replace(".", "p")
+
+
+def brief(res):
+    return {k: res[k] for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
+                                "options", "separation_xH", "reattachment_xH", "bulk_error", "bulk_error_max",
+                                "crest_bulk_over_Ub", "steady_change", "steady_change_frames",
+                                "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")} | {
+        "stations": [{k: s[k] for k in ("xH", "rms_over_Ub", "max_over_Ub", "span_spread_over_Ub")}
+                     for s in res["stations"]]}
+
+
+def table(rows):
+    f = lambda v, p="%.3f": "-" if v is None else p % v  # noqa: E731
+    out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) | separation / reattachment (x/H) "
+           "| bulk error | steady change (U_b) |", "|---|---|---|---|---|---|---|---|"]
+    for name, r in rows.items():
+        if "failed" in r:
+            out.append("| %s | failed: %s |||||||" % (name, r["failed"]))
+            continue
+        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f |" % (
+            name, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"],
+            f(r["separation_xH"], "%.2f"), f(r["reattachment_xH"], "%.2f"), r["reference"]["separation_xH"],
+            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"]))
+    return "\n".join(out) + "\n"
+
+
+def plot(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for name, r in rows.items():
+        if "failed" in r:
+            continue
+        ax.loglog(r["wall_s"], r["station_rms_mean_over_Ub"], "o")
+        ax.annotate(name, (r["wall_s"], r["station_rms_mean_over_Ub"]), fontsize=7)
+    ax.axhline(0.03, color="k", ls="--", lw=0.8)
+    ax.set_xlabel("run time on %d ranks (s)" % next(r["ranks"] for r in rows.values() if "failed" not in r))
+    ax.set_ylabel("mean station RMS of u - u_ref (U_b)")
+    ax.set_title("periodic hill, 1,500 s, against OpenFOAM (dashed: the 3 % target)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "hill"))
+    ap.add_argument("--workdir", default=str(ROOT / "out" / "hill_scan"))
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "scan.json"
+    rows = json.loads(path.read_text()) if path.exists() else {}
+    for name, var in RUNS.items():
+        if a.only and name not in a.only:
+            continue
+        t0 = time.time()
+        try:
+            res = validate_hill("default", Path(a.workdir) / slug(name), nprocs=a.np, extra=dict(var))
+        except Exception as e:    # a run that stops is recorded, with the end of its message
+            rows[name] = {"failed": str(e)[-300:], "options": var}
+            print("%s: failed after %.0f s" % (name, time.time() - t0), flush=True)
+        else:
+            write_json(res, out / ("%s.json" % slug(name)))
+            plot_hill(res, out / ("%s.png" % slug(name)))
+            rows[name] = brief(res)
+            print("%s: %.0f s, station RMS mean %.3f U_b" % (name, res["wall_s"], res["station_rms_mean_over_Ub"]),
+                  flush=True)
+        path.write_text(json.dumps(rows, indent=1))
+        (out / "scan.md").write_text(table(rows))
+        plot(rows, out / "scan.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
