@@ -74,6 +74,11 @@ CASES = [
     (dict(extra="fix 1 all sph3d/euler 1"), "fix sph3d/euler takes no arguments after the group"),
     (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/euler"),
      "fix sph3d/euler requires pair_style sph3d"),
+    # its guards: a fluid particle past a fixed face of the box, or with a non-finite state
+    (dict(extra="set atom 1 vx 1.0e4\nfix 1 all sph3d/euler\ntimestep 0.001\nrun 2"),
+     "fix sph3d/euler: fluid particle 1 left the box at step 1, t = 0.001: x = (10.5, 0.5, 0.5)"),
+    (dict(extra="set atom 1 vz -1.0e308\nfix 1 all sph3d/euler\ntimestep 10\nrun 2"),
+     "fix sph3d/euler: fluid particle 1 has a non-finite position, velocity or density at step 1"),
     # the adaptive time step
     (dict(extra="fix 1 all sph3d/dt cfl 0"), "fix sph3d/dt: cfl must be > 0, got 0"),
     (dict(extra="fix 1 all sph3d/dt visc -1"), "fix sph3d/dt: visc must be > 0, got -1"),

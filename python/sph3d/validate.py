@@ -31,7 +31,14 @@ POISEUILLE_SIZES = {
     "default": {"N": [12, 24, 48], "transient_N": 24, "nu": 0.01},
     "paper": {"N": [24, 48, 96], "transient_N": 48, "nu": 0.01},
 }
-FORMS = ("monaghan", "morris")
+FORMS = ("monaghan", "morris")    # also "lattice": monaghan with kvisc lattice
+
+
+def form_variables(form):
+    """The deck variables of a viscous form: monaghan (K = 20), morris, lattice."""
+    if form == "lattice":
+        return {"visc": "monaghan", "kvisc": "lattice"}
+    return {"visc": form}
 
 
 def machine():
@@ -73,7 +80,7 @@ def poiseuille_steady(workdir, N, form, NU, nprocs=1, tend=None):
     tend = tend or 0.1 * H * H / NU
     wd = Path(workdir) / ("steady_%s_N%d" % (form, N))
     res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=tend,
-                   variables={"N": N, "visc": form, "tend": tend, "dumpdt": tend / 10, "nu": NU})
+                   variables={"N": N, **form_variables(form), "tend": tend, "dumpdt": tend / 10, "nu": NU})
     u = analysis.universe(wd / "poiseuille.dump")
     z, v = analysis.particle_heights(u, frame=-1)
     exact = reference.poiseuille_steady(z, H, reference.poiseuille_force(UB, H, NU), NU)
@@ -100,8 +107,8 @@ def poiseuille_transient(workdir, N, form, NU, nprocs=1):
     tv = reference.viscous_time(H, NU)
     wd = Path(workdir) / ("transient_%s_N%d" % (form, N))
     res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=2 * tv,
-                   variables={"N": N, "visc": form, "drive": "force", "tend": 2 * tv, "dumpdt": 0.1 * tv,
-                              "nu": NU})
+                   variables={"N": N, **form_variables(form), "drive": "force", "tend": 2 * tv,
+                              "dumpdt": 0.1 * tv, "nu": NU})
     u = analysis.universe(wd / "poiseuille.dump")
     F = reference.poiseuille_force(UB, H, NU)
     umax = 1.5 * UB
@@ -176,7 +183,7 @@ def plot_poiseuille(res, path):
     a = ax[0, 0]
     a.plot(reference.poiseuille_steady(zz, H, F, NU), zz, "k-", label="analytic")
     forms = res["forms"]
-    for f, mk in zip(forms, ("o", "s")):
+    for f, mk in zip(forms, ("o", "s", "^")):
         r = res["steady"][f][-1]
         a.plot(r["profile_u"], r["profile_z"], mk, mfc="none", label="SPH3D %s, H/dr=%d" % (f, r["N"]))
     a.set_xlabel("u (m/s)"); a.set_ylabel("z (m)"); a.set_title("steady profile, flow-rate forcing"); a.legend(fontsize=8)
@@ -190,13 +197,13 @@ def plot_poiseuille(res, path):
     a.set_xlabel("u (m/s)"); a.set_title("start-up (%s, H/dr=%d): series (lines)" % (tf, res["transient_N"]))
     a.legend(fontsize=8)
     a = ax[1, 0]
-    for f, mk in zip(forms, ("o", "s")):
+    for f, mk in zip(forms, ("o", "s", "^")):
         Ns = [r["N"] for r in res["steady"][f]]
         a.loglog(Ns, [r["l2"] for r in res["steady"][f]], mk + "-",
                  label="%s, order %.2f" % (f, res["summary"][f]["observed_order_l2"]))
     a.set_xlabel("H/dr"); a.set_ylabel("L2 error / u_max"); a.set_title("convergence"); a.legend(fontsize=8)
     a = ax[1, 1]
-    for f, mk in zip(forms, ("o", "s")):
+    for f, mk in zip(forms, ("o", "s", "^")):
         a.loglog([r["loop_s"] for r in res["steady"][f]], [r["l2"] for r in res["steady"][f]], mk + "-", label=f)
         for r in res["steady"][f]:
             a.annotate("%d" % r["N"], (r["loop_s"], r["l2"]), fontsize=7)

@@ -18,10 +18,13 @@
 #include "fix_sph3d_euler.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "pair_sph3d.h"
 #include "update.h"
+
+#include <cmath>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -84,9 +87,17 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
   const double *mass = atom->mass;
+  const double *rho = atom->rho;
   const int *type = atom->type, *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dtl = dt;
+  // the box's fixed ('f') faces: a fluid particle past one is lost
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; d++) {
+    lo[d] = domain->boundary[d][0] == 1 ? domain->boxlo[d] : -HUGE_VAL;
+    hi[d] = domain->boundary[d][1] == 1 ? domain->boxhi[d] : HUGE_VAL;
+  }
+  int bad = -1;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
@@ -97,5 +108,31 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
     x[i][0] += dtl * v[i][0];
     x[i][1] += dtl * v[i][1];
     x[i][2] += dtl * v[i][2];
+    // guards: one sum (non-finite if any term is) and six comparisons
+    if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + rho[i]) ||
+        x[i][0] < lo[0] || x[i][0] > hi[0] || x[i][1] < lo[1] || x[i][1] > hi[1] || x[i][2] < lo[2] ||
+        x[i][2] > hi[2])
+      if (bad < 0) bad = i;
   }
+  if (bad >= 0) broken(bad);
+}
+
+/* ----------------------------------------------------------------------
+   a fluid particle with a non-finite state or past the box: stop the run
+   and say which, where and when (rather than LAMMPS's "Lost atoms" later)
+------------------------------------------------------------------------- */
+
+void FixSPH3DEuler::broken(int i)
+{
+  const double *const *x = atom->x, *const *v = atom->v;
+  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const bool finite = std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + atom->rho[i]);
+  error->one(FLERR,
+             "fix sph3d/euler: fluid particle {} {} at step {}, t = {:.8g}: x = ({:.6g}, {:.6g}, {:.6g}), "
+             "u = ({:.6g}, {:.6g}, {:.6g}), rho = {:.6g} (box {:.6g}..{:.6g} x {:.6g}..{:.6g} x {:.6g}..{:.6g}); "
+             "a blow-up or a particle through a wall: see docs/fix_sph3d_euler.md",
+             atom->tag[i], finite ? "left the box" : "has a non-finite position, velocity or density",
+             update->ntimestep, t, x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], atom->rho[i],
+             domain->boxlo[0], domain->boxhi[0], domain->boxlo[1], domain->boxhi[1], domain->boxlo[2],
+             domain->boxhi[2]);
 }

@@ -21,6 +21,7 @@ class FixSPH3DEuler : public Fix {
  protected:
   double dt;
   class PairSPH3D *pair;
+  void broken(int i);    // error->one: ends the run
 };
 
 }    // namespace LAMMPS_NS
