@@ -42,6 +42,9 @@ CASES = [
     (dict(pair_style="pair_style sph3d 0.03 ddiff 0.1 ddiff_form antuono"),
      "pair_style sph3d: ddiff_form must be molteni or fourtakas, got 'antuono'"),
     (dict(pair_style="pair_style sph3d 0.03 wall free"), "pair_style sph3d: wall must be noslip or slip, got 'free'"),
+    (dict(pair_style="pair_style sph3d 0.03 viscosity morris kvisc 16"),
+     "pair_style sph3d: kvisc sets K of viscosity monaghan; viscosity morris has no K"),
+    (dict(extra="change_box all triclinic"), "pair_style sph3d supports orthogonal boxes only; this box is triclinic"),
     (dict(pair_style="pair_style sph3d 0.03 walltension 1"), "pair_style sph3d: walltension must be no or yes, got '1'"),
     (dict(pair_style="pair_style sph3d 0.03 cavitation 100"),
      "pair_style sph3d: cavitation pressure 100 must lie in (-14285.7, 0] for fluid type 1"),
@@ -96,6 +99,7 @@ CASES = [
     (dict(extra="fix 1 all sph3d/flowrate x 1 smooth 0"), "fix sph3d/flowrate: smooth must be in (0, 1], got 0"),
     (dict(extra="fix 1 all sph3d/flowrate x 1 gain 1"), "fix sph3d/flowrate: unknown keyword 'gain'"),
     (dict(extra="group w type 2\nfix 1 w sph3d/flowrate x 1"), "fix sph3d/flowrate: group w has no fluid particle"),
+    (dict(extra="fix 1 all sph3d/flowrate y 1"), "fix sph3d/flowrate: the box is not periodic in y"),
     (dict(pair_style="pair_style zero 0.1", coeffs="pair_coeff * *", extra="fix 1 all sph3d/flowrate x 1"),
      "fix sph3d/flowrate requires pair_style sph3d"),
     # probes
@@ -124,6 +128,7 @@ CASES = [
     # output at physical times
     (dict(extra="fix 1 all sph3d/sample"), "fix sph3d/sample: expected fix ID group sph3d/sample T"),
     (dict(extra="fix 1 all sph3d/sample 0"), "fix sph3d/sample: interval T must be > 0, got 0"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 start -1"), "fix sph3d/sample: start must be >= 0, got -1"),
     (dict(extra="fix 1 all sph3d/sample 0.1 dump"), "fix sph3d/sample: keyword 'dump' needs at least one dump ID"),
     (dict(extra="fix 1 all sph3d/sample 0.1 dump nosuch"), "fix sph3d/sample: no dump with ID nosuch"),
     (dict(extra="fix 1 all sph3d/sample 0.1 thermo maybe"), "fix sph3d/sample: thermo must be yes or no, got 'maybe'"),
@@ -156,3 +161,31 @@ def test_good_deck_runs(tmp_path):
     # the base deck itself is valid: each case above fails for its own reason
     p = run_lmp(BASE.format(**GOOD), tmp_path, check=False)
     assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+
+
+# misconfigurations that run but deserve a word: a WARNING naming the style,
+# and the run goes on (GOOD: spacing (1e-3/1000)^(1/3) = 0.01 against h = 0.03)
+WARNINGS = [
+    (dict(), "pair_style sph3d: h = 0.03 is 3 times the spacing (m/rho0)^(1/3) = 0.01 of fluid type 1"),
+    (dict(), "pair_style sph3d: no fix sph3d/euler: the densities are not integrated"),
+    (dict(extra="group f type 1\nfix 1 f sph3d/euler"),
+     "fix sph3d/euler: 1 wall or fictitious particles are not in group f: their densities stay fixed"),
+]
+
+
+@pytest.mark.parametrize("change,message", WARNINGS, ids=[c[1][:40] for c in WARNINGS])
+def test_warning(tmp_path, change, message):
+    deck = BASE.format(**dict(GOOD, **change))
+    p = run_lmp(deck, tmp_path, check=False)
+    out = p.stdout + p.stderr
+    assert p.returncode == 0, out[-2000:]
+    assert "WARNING" in out and message in out, out[-2000:]
+
+
+def test_no_warning_when_configured(tmp_path):
+    """The same deck with h = 1.2 dr and every particle under fix sph3d/euler: none of the warnings above."""
+    deck = BASE.format(**dict(GOOD, pair_style="pair_style sph3d 0.012", extra="fix 1 all sph3d/euler"))
+    p = run_lmp(deck, tmp_path, check=False)
+    out = p.stdout + p.stderr
+    assert p.returncode == 0, out[-2000:]
+    assert "WARNING" not in out, out[-2000:]

@@ -18,9 +18,11 @@
 #include "fix_sph3d_euler.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "pair_sph3d.h"
 #include "update.h"
 
@@ -55,6 +57,16 @@ void FixSPH3DEuler::init()
   if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
   dt = update->dt;
   pair->external_continuity = 1;    // Eq. (7) is evaluated here, before the forces
+
+  // boundary particles outside the group keep their density for ever (the
+  // paper's walls evolve by Eq. 13): say so
+  bigint outside = 0, local = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(atom->mask[i] & groupbit) && !pair->is_fluid(atom->type[i])) local++;
+  MPI_Allreduce(&local, &outside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (outside > 0 && comm->me == 0)
+    error->warning(FLERR, "fix sph3d/euler: {} wall or fictitious particles are not in group {}: their densities "
+                   "stay fixed (Eq. 13 not integrated)", outside, group->names[igroup]);
 }
 
 /* ----------------------------------------------------------------------

@@ -20,6 +20,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -81,6 +82,10 @@ int FixSPH3DFlowrate::setmask()
 void FixSPH3DFlowrate::init()
 {
   pair = PairSPH3D::require(lmp, "fix sph3d/flowrate", groupbit, group->names[igroup]);
+  if (!domain->periodicity[dir])
+    error->all(FLERR, "fix sph3d/flowrate: the box is not periodic in {}: a bulk velocity along it would push "
+               "the fluid into the walls (make the box periodic in {}, or drive the flow by fix addforce)",
+               "xyz"[dir], "xyz"[dir]);
 }
 
 /* ---------------------------------------------------------------------- */

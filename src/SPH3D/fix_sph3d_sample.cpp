@@ -45,6 +45,7 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
     if (key == "start") {
       if (iarg + 2 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'start' needs a value");
       start = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(start >= 0.0)) error->all(FLERR, "fix sph3d/sample: start must be >= 0, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "thermo") {
       if (iarg + 2 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'thermo' needs yes or no");

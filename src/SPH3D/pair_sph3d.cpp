@@ -107,6 +107,7 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   comm_forward = 1;               // rho
   comm_reverse = 1;               // drho
   external_continuity = 0;
+  warned_integrator = 0;
   ordered = 0;
   sorted_at = -1;
   background = 0.0;
@@ -185,6 +186,12 @@ void PairSPH3D::particle_state()
 void PairSPH3D::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (!external_continuity && !warned_integrator) {
+    if (comm->me == 0)
+      error->warning(FLERR, "pair_style sph3d: no fix sph3d/euler: the densities are not integrated (Eq. 7), "
+                     "only their rates computed");
+    warned_integrator = 1;
+  }
   particle_state();
   if (!external_continuity && ddiff > 0.0) diffusion_state();
 
@@ -958,6 +965,8 @@ void PairSPH3D::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  if (kvisc_user && viscosity_form == VISC_MORRIS)
+    error->all(FLERR, "pair_style sph3d: kvisc sets K of viscosity monaghan; viscosity morris has no K");
 }
 
 /* ----------------------------------------------------------------------
@@ -1028,6 +1037,8 @@ void PairSPH3D::init_style()
     error->all(FLERR, "pair_style sph3d uses per-type masses; this atom style has per-atom masses");
   if (!comm->ghost_velocity)
     error->all(FLERR, "pair_style sph3d needs the velocities of ghost particles: add 'comm_modify vel yes'");
+  if (domain->triclinic)
+    error->all(FLERR, "pair_style sph3d supports orthogonal boxes only; this box is triclinic");
 
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)    // settings may have changed after pair_coeff
@@ -1042,6 +1053,17 @@ void PairSPH3D::init_style()
     if (kind[i] == FLUID) nfluid++;
   }
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
+
+  // h against the particle spacing dr = (m/rho0)^(1/3) of each fluid type:
+  // below 0.8 dr the support 2.5 h holds too few neighbours (about 33 at
+  // h = dr... 17 at 0.8), above 2.5 dr many (over 1,000) at a high cost
+  for (int i = 1; i <= ntypes; i++) {
+    if (kind[i] != FLUID || comm->me != 0) continue;
+    const double dr = std::cbrt(atom->mass[i] / rho0[i]);
+    if (h < 0.8 * dr || h > 2.5 * dr)
+      error->warning(FLERR, "pair_style sph3d: h = {:.6g} is {:.3g} times the spacing (m/rho0)^(1/3) = {:.6g} "
+                     "of fluid type {} (the paper: 1.2; 0.8 to 2.5 expected)", h, h / dr, dr, i);
+  }
 
   // the density floors of update_density: rho0 on boundary types (unless
   // walltension yes); on fluid types with cavitation P the density at which
@@ -1079,6 +1101,7 @@ void PairSPH3D::init_style()
                  reach, prd[d], "xyz"[d]);
 
   external_continuity = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
+  warned_integrator = 0;
   own_list = !ordered && force->newton_pair && !foreign_exclusions();
   own_built = F_step = F_built = -1;
   if (!own_list) ensure_boundary_exclusions();

@@ -70,6 +70,7 @@ class PairSPH3D : public Pair {
   int wall_tension;      // 1: boundary densities may fall below rho0 (tension on the fluid)
   double cavitation;     // cavitation P: fluid densities held where Eq. (2) gives p >= P
   int has_cavitation;
+  int warned_integrator;    // the no-fix-sph3d/euler warning given this run
   std::vector<double> rho_floor;    // per type: the floors of update_density (init_style)
   const double *gvec;    // fix gravity's acceleration vector, or nullptr
   double gzero[3];
