@@ -9,7 +9,7 @@ SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
 
 pkgs="lammps liblammps-dev python3-lammps openmpi-bin libopenmpi-dev cmake g++ make
-      python3-pytest python3-numpy python3-mdanalysis python3-matplotlib xz-utils dpkg-dev time"
+      python3-pytest python3-numpy python3-mdanalysis python3-matplotlib python3-meshio xz-utils dpkg-dev time"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -1,5 +1,7 @@
-"""Command line: /usr/bin/python3 -m sph3d validate CASE [--size quick|default|paper] [--np N]
---json FILE --plot FILE [--workdir DIR]"""
+"""Command line:
+    /usr/bin/python3 -m sph3d validate CASE [--size quick|default|paper] [--np N] --json FILE --plot FILE
+        [--workdir DIR]
+    /usr/bin/python3 -m sph3d vtk DUMP OUTDIR [--eos RHO0 C0 GAMMA] [--every N]"""
 
 import argparse
 import sys
@@ -23,7 +25,22 @@ def main(argv=None):
                    help="dambreak, hill: a deck variable to set (repeatable), e.g. --var avisc=0.01")
     v.add_argument("--forms", default="monaghan,morris",
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
+    w = sub.add_parser("vtk", help="convert a LAMMPS text dump to ParaView files (.vtu per frame, .pvd index)")
+    w.add_argument("dump")
+    w.add_argument("outdir")
+    w.add_argument("--eos", nargs=3, type=float, metavar=("RHO0", "C0", "GAMMA"), default=None,
+                   help="add the pressure of Eq. (2) from the density column")
+    w.add_argument("--every", type=int, default=1, help="convert every N-th frame (default 1)")
     a = ap.parse_args(argv)
+    if a.cmd == "vtk":
+        from .vtk import DumpError, dump_to_vtk
+        try:
+            pvd, written = dump_to_vtk(a.dump, a.outdir, eos=a.eos, every=a.every)
+        except DumpError as e:
+            print(e, file=sys.stderr)
+            return 2
+        print("wrote %d frames and %s (open it in ParaView)" % (len(written), pvd))
+        return 0
     run, plot = CASES[a.case]
     ncores = __import__("os").cpu_count() or 1
     nprocs = a.np or {"parallel": 4, "dambreak": ncores, "tank": ncores, "hill": ncores}.get(a.case, 1)
