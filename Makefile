@@ -66,12 +66,17 @@ bench: build
 bench-history: build
 	bash bench/history.sh
 
+# make install [DESTDIR=staging]: the package, the library and the example decks with the data the
+# validations read, so that python3 -m sph3d validate|vtk work from any folder
+PKGDIR = $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d
 install: build
-	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d
-	install -m 644 python/sph3d/*.py $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
-	install -d $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/cases
-	install -m 644 python/sph3d/cases/*.py $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/cases/
-	install -m 755 $(BUILD)/libsph3d.so $(DESTDIR)/usr/local/lib/python3/dist-packages/sph3d/
+	install -d $(PKGDIR) $(PKGDIR)/cases
+	install -m 644 python/sph3d/*.py $(PKGDIR)/
+	install -m 644 python/sph3d/cases/*.py $(PKGDIR)/cases/
+	install -m 755 $(BUILD)/libsph3d.so $(PKGDIR)/
+	rm -rf $(PKGDIR)/examples
+	cd examples && find . -type f \( -name 'in.*' -o -name '*.lmp' -o -name '*.csv' -o -name '*.json' \
+	  -o -name '*.md' -o -name '*.txt' \) -exec install -D -m 644 {} $(PKGDIR)/examples/{} \;
 
 clean:
 	rm -rf $(BUILD) out

@@ -7,8 +7,10 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent.parent
-EXAMPLES = ROOT / "examples"
+_PKG = Path(__file__).resolve().parent
+ROOT = _PKG.parent.parent
+# installed (make install): the decks and their data beside the package; in a checkout: examples/
+EXAMPLES = _PKG / "examples" if (_PKG / "examples" / "dambreak").is_dir() else ROOT / "examples"
 
 
 def lmp_env():
