@@ -1,7 +1,8 @@
 """Command line:
     /usr/bin/python3 -m sph3d validate CASE [--size quick|default|paper] [--np N] --json FILE --plot FILE
         [--workdir DIR]
-    /usr/bin/python3 -m sph3d vtk DUMP OUTDIR [--eos RHO0 C0 GAMMA] [--every N]"""
+    /usr/bin/python3 -m sph3d vtk DUMP OUTDIR [--eos RHO0 C0 GAMMA] [--every N]
+    /usr/bin/python3 -m sph3d scene SCENE.toml -o scene.data [--deck in.scene]"""
 
 import argparse
 import sys
@@ -31,7 +32,15 @@ def main(argv=None):
     w.add_argument("--eos", nargs=3, type=float, metavar=("RHO0", "C0", "GAMMA"), default=None,
                    help="add the pressure of Eq. (2) from the density column")
     w.add_argument("--every", type=int, default=1, help="convert every N-th frame (default 1)")
+    sc = sub.add_parser("scene", help="build a scene file (TOML: tank, solids, fluid, STL surfaces) into a data file "
+                                      "and a deck")
+    sc.add_argument("scene")
+    sc.add_argument("-o", "--output", required=True, help="the LAMMPS data file to write")
+    sc.add_argument("--deck", default=None, help="the deck to write (default: in.scene beside the data file)")
     a = ap.parse_args(argv)
+    if a.cmd == "scene":
+        from .scene import main_scene
+        return main_scene(a)
     if a.cmd == "vtk":
         from .vtk import DumpError, dump_to_vtk
         try:
