@@ -166,3 +166,29 @@ def test_scene_errors(tmp_path):
     assert "sph3d scene: warning: solid 1 is at most 0.1366 m thick, thinner than the kernel's support 2.5 h = 0.15 m" \
         in w.stderr, w.stderr
     assert "no STL file" in scene_error(tmp_path, BASE + solid.replace("s.stl", "missing.stl"))
+
+
+def test_marin_scene_file_runs_as_the_deck(tmp_path):
+    """The dam break run from the scene file's data (-var data) reads the deck's water heights: 8 cm, 1.2 s
+    (past the impact on the box), every H1-H4 sample of both runs within 0.1 dr. The two start from the
+    same particles and densities to the data file's 12 digits, so they differ by round-off, which the
+    flow amplifies; 0.1 dr is a tenth of the probe's own resolution (the spacing)."""
+    dr = 0.08
+    toml = (EXAMPLES / "scene" / "marin.toml").read_text().replace("dr = 0.04", "dr = %g" % dr)
+    (tmp_path / "marin.toml").write_text(toml)
+    p = subprocess.run([sys.executable, "-m", "sph3d", "scene", str(tmp_path / "marin.toml"), "-o",
+                        str(tmp_path / "marin.data")], env=env(), capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    runs = {}
+    for name, extra in (("deck", {}), ("file", {"data": str(tmp_path / "marin.data")})):
+        (tmp_path / name).mkdir()
+        run_lmp(EXAMPLES / "dambreak" / "in.dambreak", tmp_path / name,
+                vars_=dict({"edir": EXAMPLES, "dr": dr, "tend": 1.2}, **extra))
+        runs[name] = np.loadtxt(tmp_path / name / "dambreak.heights")
+    a, b = runs["deck"], runs["file"]
+    assert a.shape == b.shape and a[-1, 0] >= 1.2 - 1e-9
+    assert np.array_equal(a[:, 0], b[:, 0])
+    assert np.abs(a[:, 1:] - b[:, 1:]).max() < 0.1 * dr, np.abs(a[:, 1:] - b[:, 1:]).max()
+    assert a[:, 2].max() > 0.05    # the front reached H2
+    log = (tmp_path / "file" / "log.lammps").read_text()
+    assert "read from %s" % (tmp_path / "marin.data") in log
