@@ -27,7 +27,7 @@ from sph3d.validate import write_json  # noqa: E402
 
 RUNS = {
     "dr 3.5 mm, K 20": {"dr": 0.0035},
-    "dr 2.5 mm, K 20": {"dr": 0.0025},
+    "dr 2.52 mm, K 20": {"dr": 0.00252},    # 100 spacings over the period (2.5 mm is no divisor of 252 mm)
     "dr 2 mm, K 20": {"dr": 0.002},
     "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice"},
     "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris"},
@@ -93,6 +93,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     path = out / "scan.json"
     rows = json.loads(path.read_text()) if path.exists() else {}
+    rows = {k: v for k, v in rows.items() if k in RUNS}    # rows of runs no longer in the plan are dropped
     for name, var in RUNS.items():
         if a.only and name not in a.only:
             continue
