@@ -7,7 +7,8 @@
 #   make hill-reference  the periodic hill's OpenFOAM reference (installs openfoam; about 13 min)
 #   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
 #                (about 55 min here, half of it the paper's full case); make bench PARTS="peer scaling"
-#                runs some parts only; make bench-history reruns the commits of the optimisations
+#                runs some parts only (PARTS=hillpaper: the periodic hill at the paper's size, 3-4 hours,
+#                not in all); make bench-history reruns the commits of the optimisations
 
 PY        ?= /usr/bin/python3
 NP        ?= $(shell nproc)

@@ -3,7 +3,8 @@
 
     /usr/bin/python3 bench/bench.py all            # every part (make bench)
     /usr/bin/python3 bench/bench.py PART ...       # states throughput peer skin scaling memory poiseuille
-                                                   # dambreak papercase summary
+                                                   # dambreak papercase summary; hillpaper (the hill at
+                                                   # the paper's size, hours: not in all)
     /usr/bin/python3 bench/bench.py all --size quick --out DIR   # the tiny run of the test suite
 
 Each part writes DIR/PART.json (and a PNG where it has a plot) with the date,
@@ -593,6 +594,19 @@ def part_papercase(cfg, work, out, reuse=None):
                                         "checks and snapshots included), 2 ranks"))
 
 
+def part_hillpaper(cfg, work, out):
+    """The periodic hill at the paper's size (dr = 1 mm, 16 mm span, 700 s; the paper: 48 CPU hours on 16
+    processors), by sph3d.cases.hill.validate_hill, 2 ranks: its run time and figures. Not in `all`: an
+    estimated 3 to 4 hours here (about 1.7e10 particle-steps at the 1.6e6 per second of the default size)."""
+    from sph3d.cases.hill import validate_hill
+    v = validate_hill("paper", work, nprocs=min(2, os.cpu_count() or 1))
+    keep = {k: v[k] for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
+                              "separation_xH", "reattachment_xH", "bulk_error", "steady_change",
+                              "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")}
+    return write(out, "hillpaper", dict(keep, what="the periodic hill of examples/hill at the paper's size, "
+                                        "by sph3d.cases.hill.validate_hill, 2 ranks"))
+
+
 # ---------------------------------------------------------------------------
 # the summary table
 
@@ -661,7 +675,8 @@ def part_summary(cfg, work, out):
 
 PARTS = {"states": part_states, "throughput": part_throughput, "peer": part_peer, "skin": part_skin,
          "scaling": part_scaling, "memory": part_memory, "poiseuille": part_poiseuille,
-         "dambreak": part_dambreak, "papercase": part_papercase, "summary": part_summary}
+         "dambreak": part_dambreak, "papercase": part_papercase, "hillpaper": part_hillpaper,
+         "summary": part_summary}
 ORDER = ["states", "peer", "throughput", "skin", "scaling", "memory", "poiseuille", "dambreak", "papercase",
          "summary"]
 
