@@ -192,3 +192,22 @@ def test_marin_scene_file_runs_as_the_deck(tmp_path):
     assert a[:, 2].max() > 0.05    # the front reached H2
     log = (tmp_path / "file" / "log.lammps").read_text()
     assert "read from %s" % (tmp_path / "marin.data") in log
+
+
+def test_fluid_inside_an_stl_surface(tmp_path):
+    """Water inside a closed STL surface: a cube [0.1, 0.6]^3 on the scene lattice (dr = 0.05, faces on
+    cell boundaries) holds exactly its (0.5/0.05)^3 = 1,000 cells, all at least dr/2 inside the surface,
+    and starts hydrostatically (the bottom layer at rho0 g (0.6 - 0.125) by the inverse of Eq. 2, 1e-12)."""
+    p, t = cube(0.1, 0.6)
+    (tmp_path / "c.stl").write_text(stl_text(p, t))
+    (tmp_path / "s.toml").write_text('[scene]\ndr = 0.05\numax = 1.0\n[[fluid]]\nshape = "stl"\nfile = "c.stl"\n')
+    sc = S.build_scene(S.load_scene(tmp_path / "s.toml"))
+    x = sc["x"][sc["type"] == S.FLUID]
+    assert len(x) == 1000
+    assert abs(sc["fluid_volume"] - 0.125) < 1e-12
+    srf = S.Surface(p, t)
+    assert np.all(srf.signed_distance(x) <= -0.5 * 0.05 * (1 - 1e-9))
+    rho = sc["rho"][sc["type"] == S.FLUID]
+    low = np.isclose(x[:, 2], 0.125)
+    B = 1000.0 * 10.0 ** 2 / 7.0
+    assert np.allclose(rho[low], 1000.0 * (1 + 1000.0 * 9.81 * (0.6 - 0.125) / B) ** (1 / 7), rtol=1e-12)
