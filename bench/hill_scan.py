@@ -31,7 +31,6 @@ RUNS = {
     "dr 2 mm, K 20": {"dr": 0.002},
     "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice"},
     "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris"},
-    "dr 2 mm, kvisc lattice": {"dr": 0.002, "kvisc": "lattice"},
 }
 
 
