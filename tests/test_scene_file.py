@@ -23,10 +23,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, ROOT, env, run_lmp
-
-sys.path.insert(0, str(ROOT / "python"))
-from sph3d import scene as S  # noqa: E402
+from conftest import EXAMPLES, env, run_lmp
+from sph3d import scene as S    # importable: conftest puts python/ on the path
 
 
 def deck_particles(tmp_path, dr):

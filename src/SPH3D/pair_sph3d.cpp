@@ -1055,8 +1055,8 @@ void PairSPH3D::init_style()
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
 
   // h against the particle spacing dr = (m/rho0)^(1/3) of each fluid type:
-  // below 0.8 dr the support 2.5 h holds too few neighbours (about 33 at
-  // h = dr... 17 at 0.8), above 2.5 dr many (over 1,000) at a high cost
+  // the support 2.5 h holds about (4 pi/3)(2.5 h/dr)^3 neighbours: 113 at the
+  // paper's 1.2, 33 at 0.8 (too few for the sums), 1,000 at 2.5 (a high cost)
   for (int i = 1; i <= ntypes; i++) {
     if (kind[i] != FLUID || comm->me != 0) continue;
     const double dr = std::cbrt(atom->mass[i] / rho0[i]);
