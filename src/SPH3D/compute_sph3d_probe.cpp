@@ -120,8 +120,7 @@ ComputeSPH3DProbe::~ComputeSPH3DProbe()
 void ComputeSPH3DProbe::init()
 {
   pair = PairSPH3D::require(lmp, "compute sph3d/probe");
-  int dim;
-  const double h = *(double *) pair->extract("h", dim);
+  const double h = pair->params().h;
   dz = h / 8.0;
   check_points();
 }
@@ -136,8 +135,7 @@ void ComputeSPH3DProbe::init()
 
 void ComputeSPH3DProbe::check_points()
 {
-  int dim;
-  const double h = *(double *) pair->extract("h", dim);
+  const double h = pair->params().h;
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
   std::vector<double> frac(probes.size(), 0.0), all(probes.size());
   double **x = atom->x;
@@ -178,8 +176,7 @@ void ComputeSPH3DProbe::compute_vector()
 
 void ComputeSPH3DProbe::heights(std::vector<double> &out)
 {
-  int dim;
-  const double h = *(double *) pair->extract("h", dim);
+  const double h = pair->params().h;
   const double cut = KernelM5::support * h, cut2 = cut * cut;
   // integral: from zlo - 2.5h, so that the kernel tails of water on the floor count
   const double zbot = (mode == INTEGRAL) ? zlo - cut : zlo;
@@ -237,8 +234,7 @@ void ComputeSPH3DProbe::heights(std::vector<double> &out)
 
 void ComputeSPH3DProbe::pressures(std::vector<double> &out)
 {
-  int dim;
-  const double h = *(double *) pair->extract("h", dim);
+  const double h = pair->params().h;
   const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
   std::vector<int> points;
   for (size_t k = 0; k < probes.size(); k++)

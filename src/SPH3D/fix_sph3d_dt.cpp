@@ -71,16 +71,13 @@ int FixSPH3DDt::setmask()
 void FixSPH3DDt::init()
 {
   pair = PairSPH3D::require(lmp, "fix sph3d/dt", groupbit, group->names[igroup]);
-  int dim;
-  h = *(double *) pair->extract("h", dim);
-  const int *kind = (const int *) pair->extract("kind", dim);
-  const double *c0 = (const double *) pair->extract("c0", dim);
-  const double *nu = (const double *) pair->extract("nu", dim);
+  const SPH3D::Params &p = pair->params();
+  h = p.h;
   c0max = numax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (kind[i] == PairSPH3D::FLUID) {
-      c0max = std::fmax(c0max, c0[i]);
-      numax = std::fmax(numax, nu[i]);
+    if (p.is_fluid(i)) {
+      c0max = std::fmax(c0max, p.c0[i]);
+      numax = std::fmax(numax, p.nu[i]);
     }
 }
 

@@ -56,7 +56,7 @@ void FixSPH3DEuler::init()
   pair = PairSPH3D::require(lmp, "fix sph3d/euler");
   if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
   dt = update->dt;
-  pair->external_continuity = 1;    // Eq. (7) is evaluated here, before the forces
+  pair->integrate_density_by_fix();    // Eq. (7) is evaluated here, before the forces
 
   // boundary particles outside the group keep their density for ever (the
   // paper's walls evolve by Eq. 13): say so

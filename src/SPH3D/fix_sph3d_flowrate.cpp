@@ -61,12 +61,9 @@ FixSPH3DFlowrate::FixSPH3DFlowrate(LAMMPS *lmp, int narg, char **arg) :
     else error->all(FLERR, "fix sph3d/flowrate: unknown keyword '{}'", key);
     iarg += 2;
   }
-  scalar_flag = 1;
-  vector_flag = 1;
+  scalar_flag = vector_flag = global_freq = 1;    // a global scalar and 3-vector, every step
   size_vector = 3;
-  global_freq = 1;
-  extscalar = 0;
-  extvector = 0;
+  extscalar = extvector = 0;
   restart_global = 1;
 }
 

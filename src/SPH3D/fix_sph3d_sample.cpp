@@ -80,12 +80,9 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
     fprintf(fp, "\n");
     fflush(fp);
   }
-  scalar_flag = 1;
-  vector_flag = 1;
+  scalar_flag = vector_flag = global_freq = 1;    // a global scalar and 3-vector, every step
   size_vector = 3;
-  global_freq = 1;
-  extscalar = 0;
-  extvector = 0;
+  extscalar = extvector = 0;
 }
 
 /* ---------------------------------------------------------------------- */

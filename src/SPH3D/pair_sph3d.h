@@ -1,12 +1,33 @@
 /* SPH3D: pair_style sph3d -- weakly compressible SPH with the M5 kernel,
    the Monaghan EOS (Eq. 2), continuity (Eq. 7) and momentum (Eq. 8), and
-   wall/fictitious boundary particles (§4.5). See docs/pair_sph3d.md. */
+   wall/fictitious boundary particles (§4.5). See docs/pair_sph3d.md for the
+   physics and docs/design.md for the layout of the files:
+
+     pair_sph3d.cpp             lifecycle, arguments, coefficients, restart
+     pair_sph3d_init.cpp        init_style and its checks
+     pair_sph3d_continuity.cpp  Eq. (7) (and Eq. 13), the density update, rho/drho communication
+     pair_sph3d_force.cpp       Eq. (2) per particle, Eq. (8), the table of force loops
+     sph3d_pair_terms.h         the terms of one pair (W'(r)/r, Eq. 7, Eq. 8)
+     sph3d_half_list.*          SPH3D's own fluid-centred half list
+
+   One time step with fix sph3d/euler (LAMMPS's Verlet order), the contract
+   between the integrator and this pair:
+     1. fix sph3d/euler initial_integrate: u += dt f/m, r += dt u (fluid)   Eqs. (8), (3)
+     2. LAMMPS: ghosts' r and u (forward communication), lists if due
+     3. fix sph3d/euler pre_force: continuity()          drho/dt(r, u)      Eqs. (7), (13)
+                                   update_density(dt)    rho += dt drho, floors, to ghosts
+     4. compute(): p = EOS(rho) per particle, then the forces               Eqs. (2), (8)
+   A fix that integrates rho calls integrate_density_by_fix() in its init();
+   without one, compute() evaluates Eq. (7) itself before the forces (rates
+   only: rho is not integrated, and a warning says so). */
 
 #ifndef LMP_PAIR_SPH3D_H
 #define LMP_PAIR_SPH3D_H
 
 #include "pair.h"
 #include "sph3d_eos.h"
+#include "sph3d_half_list.h"
+#include "sph3d_params.h"
 
 #include <vector>
 
@@ -14,11 +35,6 @@ namespace LAMMPS_NS {
 
 class PairSPH3D : public Pair {
  public:
-  enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
-  enum Viscosity { VISC_NONE = 0, VISC_MONAGHAN = 1, VISC_MORRIS = 2 };
-  enum Options { OPT_AV = 1, OPT_DD = 2 };    // artificial viscosity, density diffusion
-  enum DiffusionForm { DD_MOLTENI = 1, DD_FOURTAKAS = 2 };
-
   PairSPH3D(class LAMMPS *);
   ~PairSPH3D() override;
   void compute(int, int) override;
@@ -38,101 +54,73 @@ class PairSPH3D : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
-  // for the fixes of the package
-  int is_fluid(int itype) const { return kind[itype] == FLUID; }
-  bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
-  // EOS pressure of owned and ghost particles, from the last force computation
-  const double *particle_pressure() const { return press; }
+  // ---- for the fixes and computes of the package ----
+  // the pair style of the run, or an error naming the fix; with a group, also
+  // an error when the group holds no fluid particle
   static PairSPH3D *require(class LAMMPS *, const char *fixstyle, int groupbit = 0,
                             const char *groupname = nullptr);
-  void continuity();          // Eq. (7) alone into atom->drho (owned particles)
-  // rho += dt drho of the owned particles in groupbit (Eqs. 7 and 13), with the
-  // floor rho >= rho0 on boundary particles unless 'walltension yes' (fluid ones at
-  // the cavitation pressure with 'cavitation P'), then to ghosts
+  const SPH3D::Params &params() const { return par; }    // final after init_style
+  int is_fluid(int itype) const { return par.kind[itype] == SPH3D::FLUID; }
+  bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
+  void integrate_density_by_fix();     // from a fix's init(): it calls the two below each step
+  void continuity();                   // step 3: Eq. (7) into atom->drho of owned particles
+  // step 3: rho += dt drho of the owned particles in groupbit (Eqs. 7 and 13),
+  // boundary particles held at rho >= rho0 unless 'walltension yes', fluid ones
+  // at the cavitation pressure with 'cavitation P'; then rho to the ghosts
   void update_density(double dt, int groupbit);
-  void forward_density();     // rho of owned particles to their ghosts
-  // the gravity of the scene (fix gravity's acceleration vector, zero without
-  // one), valid after init; for the hydrostatic terms
+  // EOS pressure of owned and ghost particles, from the last force computation
+  const double *particle_pressure() const { return press; }
+  // the scene's gravity (fix gravity's vector, zero without one), after init
   const double *gravity() const { return gvec ? gvec : gzero; }
-  int external_continuity;    // 1: a fix calls continuity(); compute() skips Eq. (7)
 
  protected:
-  double h;          // smoothing length
-  double kvisc;      // K of the viscous term of Eq. (8)
-  double eta;        // eta/h, regularisation of r^2 in the viscous term
-  int kvisc_user;    // 1 if K was given, 2 for kvisc lattice (else 4(d+2) at init)
-  int viscosity_form;    // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
-  int ordered;           // 1: summation in atom-ID order over a full list (reproducible)
-  double background;     // background pressure added to the EOS
-  double avisc, ddiff;   // artificial viscosity alpha, density diffusion delta (0: off)
-  int ddiff_form;        // DD_MOLTENI or DD_FOURTAKAS (hydrostatic density removed)
-  int wall_slip;         // 1: no viscous term between fluid and boundary particles
-  int wall_tension;      // 1: boundary densities may fall below rho0 (tension on the fluid)
-  double cavitation;     // cavitation P: fluid densities held where Eq. (2) gives p >= P
-  int has_cavitation;
-  int warned_integrator;    // the no-fix-sph3d/euler warning given this run
-  std::vector<double> rho_floor;    // per type: the floors of update_density (init_style)
-  const double *gvec;    // fix gravity's acceleration vector, or nullptr
-  double gzero[3];
-  bigint sorted_at;      // neighbour build whose lists were last sorted
-
-  int *kind;                       // per type: Kind
-  double *rho0, *c0, *gamma, *nu;  // per type coefficients
-  SPH3D::EOSMonaghan *eos;         // per type EOS
-  double **kvisc_nu;               // per type pair: K nu_ij
-  double **nu_pair;                // per type pair: nu_ij
-  double **avisc_pref, **ddiff_pref;    // per type pair: 2 alpha cbar h, 2 delta h cbar (fluid-fluid)
+  SPH3D::Params par;
+  std::vector<SPH3D::EOSMonaghan> eos;       // per type, Eq. (2)
+  std::vector<SPH3D::ForceCoeffs> fcoeff;    // per type pair (i, j): fcoeff[i * (ntypes+1) + j]
+  std::vector<double> ddiff_pref;            // per type pair: 2 delta h cbar between fluids, else 0
+  std::vector<double> rho_floor;             // per type: the floors of update_density (init_style)
+  std::vector<char> fluid_type;              // per type: 1 if fluid (for the own list)
   int any_viscosity;
+  int fix_integrates;       // 1: a fix calls continuity() and update_density() (step 3)
+  int warned_integrator;    // the no-integrator warning given this run
+  const double *gvec;       // fix gravity's acceleration vector, or nullptr
+  double gzero[3];
 
+  // per particle (owned + ghost)
   int nmax;
-  double *press, *inv_rho;    // per particle (owned + ghost): p and 1/rho
-  double *ddk;                // per particle: rho/c^2 = rho drho/dp (hydrostatic diffusion)
-  void find_gravity();
-  double lattice_kvisc();
-  void diffusion_state();
-
-  // the pair lists the loops run over: LAMMPS's, or SPH3D's own (see build_own_list)
-  struct Lists {
-    int inum;
-    const int *ilist, *numneigh;
-    int *const *firstneigh;
-  };
-  Lists lists();
-  int own_list;                          // 1: SPH3D builds its fluid-centred half list
-  bigint own_built;                      // neighbor->ncalls at its last build
-  std::vector<int> own_ilist, own_numneigh, own_j, own_first;
-  std::vector<int *> own_firstneigh;
-  std::vector<int> bin_count, bin_start, bin_atom, bin_of;    // cell binning scratch
-  std::vector<double> bin_x;
-  std::vector<char> bin_fluid;
-  // from continuity(), for compute() of the same step: per fluid particle (ilist
-  // order) the pairs within the support and W'(r)/r of each
-  std::vector<int> near_j, near_first, near_num;
-  std::vector<double> near_F;
-  std::vector<double> cbuf;    // per-particle pair buffers of the vectorised loops
-  bigint F_step, F_built;    // timestep and build of near_* (valid for compute() of that step)
-  bigint npairs;                 // pairs within the support in the last compute()
-  bigint entries, entries_at;    // entries of the pair list, and the neighbour build they count
-  bigint own_builds;             // builds of the own list, and the seconds they took
-  double own_seconds;
-  void build_own_list();
-  template <int WRITE>
-  size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,
-                    double rl2);
-  int foreign_exclusions();
-
-  void allocate();
-  void particle_state();
+  double *press, *inv_rho;    // p (Eq. 2) and 1/rho
+  double *ddk;                // rho/c^2 = rho drho/dp (the hydrostatic density diffusion)
   void grow_particle_arrays();
+  void particle_state();      // press and inv_rho
+  void diffusion_state();     // inv_rho and ddk
+
+  // the lists the loops run over: LAMMPS's, or SPH3D's own
+  int own_list;                    // 1: SPH3D's fluid-centred half list (newton on, summation fast)
+  bigint own_built;                // neighbor->ncalls at its last build
+  SPH3D::FluidHalfList half;
+  SPH3D::SupportPairs support;     // from continuity(), for the force loop of the same step
+  std::vector<double> cbuf;        // per-particle pair buffers of the vectorised continuity loop
+  bigint sorted_at;                // neighbour build whose lists were last sorted (ordered)
+  bigint npairs;                   // pairs within the support in the last compute()
+  bigint entries, entries_at;      // entries of the pair list, and the neighbour build they count
+  SPH3D::PairList lists();
+  void sort_neighbors();
+
+  // LIST: the list and how its pairs are summed (pair_sph3d_force.cpp)
+  enum ListMode { HALF_NEWTON_OFF = 0, HALF_NEWTON_ON = 1, FULL_ORDERED = 2, OWN_SUPPORT = 3 };
+  int list_mode() const;
+  template <int LIST, int DD> void continuity_loop(const SPH3D::PairList &);
+  template <int LIST, int EVFLAG, int VISC, int AV> void force_loop(const SPH3D::PairList &);
+
+  // init_style's parts (pair_sph3d_init.cpp)
+  void allocate();
+  void check_spacing();
+  void set_density_floors();
+  double lattice_kvisc();
+  void find_gravity();
+  int foreign_exclusions();
   void ensure_boundary_exclusions();
   void fill_unset_density();
-  template <int VISC> void dispatch(int newton, int ev);
-  template <int EVFLAG, int VISC, int CONT> void dispatch_list(int mode);
-  template <int EVFLAG, int VISC, int CONT, int OPTS> void dispatch_opts(int mode);
-  template <int LIST, int EVFLAG, int VISC, int CONT, int OPTS> void eval(const Lists &);
-  template <int LIST, int DD> void continuity_eval(const Lists &);
-  template <int LIST> void continuity_form(const Lists &);
-  void sort_neighbors();
 };
 
 }    // namespace LAMMPS_NS

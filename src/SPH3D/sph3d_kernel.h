@@ -47,15 +47,7 @@ struct KernelM5 {
   // dimensional kernel in 3-D: W(r,h), dW/dr(r,h)
   static inline double W(double r, double h) { return sigma3 * w(r / h) / (h * h * h); }
   static inline double dWdr(double r, double h) { return sigma3 * dw(r / h) / (h * h * h * h); }
-
-  // F = W'(r)/r from r^2, so that grad_a w_ab = F r_ab; grad_pref = sigma3/h^4.
-  // Zero at r = 0 (coincident particles exert no force) instead of 0/0.
-  static inline double grad_over_r(double rsq, double inv_h, double grad_pref)
-  {
-    const double r = std::sqrt(rsq);
-    const double rinv = (r > 0.0) ? 1.0 / r : 0.0;
-    return grad_pref * dw(r * inv_h) * rinv;
-  }
+  // W'(r)/r of a pair, as the pair loops use it: grad_over_r in sph3d_pair_terms.h
 };
 
 }    // namespace SPH3D

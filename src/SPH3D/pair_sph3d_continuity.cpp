@@ -1,0 +1,252 @@
+/* SPH3D: pair_style sph3d, the continuity equation (Eq. 7) and the density
+   update (step 3 of pair_sph3d.h), with the communication of rho and drho.
+
+     Eq. (7)   drho_a/dt = sum_b m_b u_ab . grad_a w_ab
+     Eq. (13)  the same sum for a boundary particle a over its fluid neighbours
+
+   Boundary particles take part as particle b of fluid a and get drho from
+   their fluid neighbours; boundary-boundary pairs are never listed. With the
+   own half list the loop also leaves the pairs within the support and their
+   W'(r)/r (SupportPairs) for the force loop of the same step. */
+
+#include "pair_sph3d.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace SPH3D;
+
+/* ----------------------------------------------------------------------
+   drho/dt of the owned particles from the current x and v into atom->drho
+   (zeroed with the forces). Called by fix sph3d/euler in pre_force, or by
+   compute() when no fix integrates rho.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::continuity()
+{
+  grow_particle_arrays();
+  if (par.ddiff > 0.0) diffusion_state();
+  const PairList L = lists();
+  const int mode = par.ordered ? FULL_ORDERED : force->newton_pair ? (own_list ? OWN_SUPPORT : HALF_NEWTON_ON)
+                                                                    : HALF_NEWTON_OFF;
+  const int dd = par.ddiff > 0.0 ? par.ddiff_form : DD_NONE;
+  // the loops that exist: [list mode][density diffusion form]
+  typedef void (PairSPH3D::*Loop)(const PairList &);
+  static const Loop loops[4][3] = {
+      {&PairSPH3D::continuity_loop<0, 0>, &PairSPH3D::continuity_loop<0, 1>, &PairSPH3D::continuity_loop<0, 2>},
+      {&PairSPH3D::continuity_loop<1, 0>, &PairSPH3D::continuity_loop<1, 1>, &PairSPH3D::continuity_loop<1, 2>},
+      {&PairSPH3D::continuity_loop<2, 0>, &PairSPH3D::continuity_loop<2, 1>, &PairSPH3D::continuity_loop<2, 2>},
+      {&PairSPH3D::continuity_loop<3, 0>, &PairSPH3D::continuity_loop<3, 1>, &PairSPH3D::continuity_loop<3, 2>}};
+  if (mode == FULL_ORDERED) sort_neighbors();
+  (this->*loops[mode][dd])(L);
+  if (mode == OWN_SUPPORT) {
+    support.step = update->ntimestep;
+    support.build = own_built;
+  }
+  if (mode == OWN_SUPPORT || mode == HALF_NEWTON_ON) comm->reverse_comm_pair(this);    // drho of ghosts
+}
+
+/* ----------------------------------------------------------------------
+   per particle, for the density diffusion: 1/rho, and rho/c^2 for the
+   hydrostatic form (the pressures are not needed for Eq. 7)
+------------------------------------------------------------------------- */
+
+void PairSPH3D::diffusion_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  for (int i = 0; i < nall; i++) inv_rho[i] = 1.0 / rho[i];
+  if (par.ddiff_form == DD_FOURTAKAS)
+    for (int i = 0; i < nall; i++) ddk[i] = eos[type[i]].rho_over_c2(rho[i]);
+}
+
+/* ----------------------------------------------------------------------
+   rho^{n+1} = rho^n + dt drho/dt (Eqs. 7 and 13) for the owned particles of
+   a group; boundary particles are held at rho >= rho0 (no tension: a wall
+   cannot pull on the water; docs/pair_sph3d.md) unless walltension yes, and
+   with 'cavitation P' fluid particles at rho >= rho(P), where the equation
+   of state gives p = P (water cavitates: it holds no lower pressure; without
+   the floor, continuity lowers a diverging fragment's density without bound
+   and the pull m p/rho^2 of Eq. (8) grows as it falls, docs/pair_sph3d.md).
+   Then the new densities go to the ghosts.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::update_density(double dt, int groupbit)
+{
+  double *const rho = atom->rho;
+  const double *const drho = atom->drho;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    rho[i] += dt * drho[i];
+    if (rho[i] < rho_floor[type[i]]) rho[i] = rho_floor[type[i]];
+  }
+  comm->forward_comm_pair(this);
+}
+
+/* ----------------------------------------------------------------------
+   the arithmetic of the own list's loop for the n pairs of one particle a,
+   from buffers (restrict parameters: GCC vectorises the loop only so):
+   W'(r)/r into dwr, the rates of a and of each b into dri, drj
+------------------------------------------------------------------------- */
+
+template <int DD>
+static void continuity_pairs(int n, const double *__restrict dx, const double *__restrict dy,
+                             const double *__restrict dz, const double *__restrict ur, const double *__restrict mj,
+                             const double *__restrict rhoj, const double *__restrict irhoj,
+                             const double *__restrict ddpref, const double *__restrict kj, double *__restrict dwr,
+                             double *__restrict dri, double *__restrict drj, const PairConstants &kc, double mi,
+                             double rhoi, double irhoi, double ki, const double *g)
+{
+  const double gx = g[0], gy = g[1], gz = g[2];
+  for (int k = 0; k < n; k++) {
+    double rsq_reg;
+    const double dwr_k = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc, rsq_reg);
+    dwr[k] = dwr_k;
+    const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kj[k]) * (gx * dx[k] + gy * dy[k] + gz * dz[k]) : 0.0;
+    density_rates<DD>(ur[k], dwr_k, rsq_reg, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], hyd, dri[k], drj[k]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   LIST (ListMode): HALF_NEWTON_OFF, HALF_NEWTON_ON, FULL_ORDERED (each
+   particle sums into itself only), OWN_SUPPORT: the own half list, whose
+   pairs within the support are written with their W'(r)/r to `support` for
+   the force loop (a branch-free loop over every entry, W'(r)/r being 0 beyond
+   the support, was measured 15 % slower: the entries beyond it are 30 %)
+------------------------------------------------------------------------- */
+
+template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
+{
+  // LAMMPS's 2-d arrays are contiguous: x[j][d] = xa[3 j + d]
+  const double *const xa = atom->x[0];
+  const double *const va = atom->v[0];
+  double *const drho = atom->drho;
+  const int *const type = atom->type;
+  const double *const mass = atom->mass;
+  const double *const rho = atom->rho;
+  const double *const irho = inv_rho;
+  const int nlocal = atom->nlocal;
+  const int n1 = atom->ntypes + 1;
+  const PairConstants kc(par.h, par.eta);
+  const double *const g = gravity();
+  const double *const kk = ddk;    // rho/c^2, DD_FOURTAKAS only
+  if (LIST == OWN_SUPPORT) {
+    support.first.resize(L.inum);
+    support.num.resize(L.inum);
+  }
+  int *nj = support.j.data();
+  double *ndwr = support.dwr.data();
+  int pos = 0;
+  for (int ii = 0; ii < L.inum; ii++) {
+    const int i = L.ilist[ii];
+    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
+    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
+    const double mi = mass[type[i]], rhoi = rho[i], iri = irho[i];
+    const double ki = (DD == DD_FOURTAKAS) ? kk[i] : 0.0;
+    const double *const dd_i = &ddiff_pref[type[i] * n1];
+    double drhoi = 0.0;
+    const int *jlist = L.firstneigh[i];
+    const int jnum = L.numneigh[i];
+    if (LIST == OWN_SUPPORT) {
+      // pass 1, without branches: the entries within the support, into support.j
+      // (a branch on r < 2.5h mispredicts on a third of the entries)
+      support.first[ii] = pos;
+      if ((size_t) (pos + jnum) > support.j.size()) {
+        grow(support.j, pos + jnum);
+        grow(support.dwr, pos + jnum);
+        nj = support.j.data();
+        ndwr = support.dwr.data();
+      }
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj];
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        nj[pos] = j;
+        pos += (dx * dx + dy * dy + dz * dz < kc.cut2);
+      }
+      const int *const sj = nj + support.first[ii];
+      const int n = support.num[ii] = pos - support.first[ii];
+      // pass 2 in three loops, so that the arithmetic vectorises: gather the
+      // pair data, compute (no memory but the buffers), scatter
+      if ((int) cbuf.size() < 11 * n) cbuf.resize(11 * n);
+      double *__restrict const bdx = cbuf.data(), *__restrict const bdy = bdx + n, *__restrict const bdz = bdy + n;
+      double *__restrict const bur = bdz + n, *__restrict const bmj = bur + n, *__restrict const brj = bmj + n;
+      double *__restrict const birj = brj + n, *__restrict const bdd = birj + n, *__restrict const bri = bdd + n;
+      double *__restrict const brj_out = bri + n, *__restrict const bkj = brj_out + n;
+      for (int k = 0; k < n; k++) {
+        const int j = sj[k];
+        bdx[k] = xi - xa[3 * j];
+        bdy[k] = yi - xa[3 * j + 1];
+        bdz[k] = zi - xa[3 * j + 2];
+        bur[k] = (vxi - va[3 * j]) * bdx[k] + (vyi - va[3 * j + 1]) * bdy[k] + (vzi - va[3 * j + 2]) * bdz[k];
+        bmj[k] = mass[type[j]];
+        brj[k] = rho[j];
+        birj[k] = irho[j];
+        bdd[k] = dd_i[type[j]];
+        if (DD == DD_FOURTAKAS) bkj[k] = kk[j];
+      }
+      continuity_pairs<DD>(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, ndwr + support.first[ii], bri, brj_out,
+                           kc, mi, rhoi, iri, ki, g);
+      for (int k = 0; k < n; k++) {
+        drho[sj[k]] += brj_out[k];
+        drhoi += bri[k];
+      }
+    } else {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= kc.cut2) continue;
+        double rsq_reg;
+        const double dwr = grad_over_r(rsq, kc, rsq_reg);
+        const double ur = (vxi - va[3 * j]) * dx + (vyi - va[3 * j + 1]) * dy + (vzi - va[3 * j + 2]) * dz;
+        const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kk[j]) * (g[0] * dx + g[1] * dy + g[2] * dz) : 0.0;
+        double dri, drj;
+        density_rates<DD>(ur, dwr, rsq_reg, mi, mass[type[j]], rhoi, rho[j], iri, irho[j], dd_i[type[j]], hyd, dri,
+                          drj);
+        drhoi += dri;
+        if (LIST == HALF_NEWTON_ON || (LIST == HALF_NEWTON_OFF && j < nlocal)) drho[j] += drj;
+      }
+    }
+    drho[i] += drhoi;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPH3D::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  const double *rho = atom->rho;
+  for (int i = 0; i < n; i++) buf[i] = rho[list_[i]];
+  return n;
+}
+
+void PairSPH3D::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = atom->rho;
+  for (int i = 0; i < n; i++) rho[first + i] = buf[i];
+}
+
+int PairSPH3D::pack_reverse_comm(int n, int first, double *buf)
+{
+  const double *drho = atom->drho;
+  for (int i = 0; i < n; i++) buf[i] = drho[first + i];
+  return n;
+}
+
+void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  double *drho = atom->drho;
+  for (int i = 0; i < n; i++) drho[list_[i]] += buf[i];
+}

@@ -1,0 +1,248 @@
+/* SPH3D: pair_style sph3d, the force computation (step 4 of pair_sph3d.h):
+   the pressure of every particle from its density (Eq. 2), then
+
+     Eq. (8)  du_a/dt = - sum_b m_b [ (p_a+p_b)/(rho_a rho_b)
+                                      - K nu/(rho_a+rho_b) (u_ab.r_ab)/(r_ab^2+eta^2) ] grad_a w_ab
+
+   (or the Morris form of the viscous term, and the artificial viscosity).
+   The bracket is symmetric in a,b and grad_b w_ba = -grad_a w_ab, so the force
+   m_a du_a/dt is a central pair force applied with Newton's third law: total
+   momentum is conserved to round-off.
+
+   The loop runs over one of four lists (ListMode): LAMMPS's half list with
+   newton off or on, LAMMPS's full list summed in atom-ID order (summation
+   ordered), or, by default (newton on, summation fast), the pairs within the
+   support that continuity() left from SPH3D's own half list this step, with
+   their W'(r)/r. */
+
+#include "pair_sph3d.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+
+using namespace LAMMPS_NS;
+using namespace SPH3D;
+
+/* ----------------------------------------------------------------------
+   per particle (owned and ghost): p (Eq. 2) and 1/rho, once per step
+------------------------------------------------------------------------- */
+
+void PairSPH3D::grow_particle_arrays()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(press);
+    memory->destroy(inv_rho);
+    memory->destroy(ddk);
+    memory->create(press, nmax, "pair:sph3d:press");
+    memory->create(inv_rho, nmax, "pair:sph3d:inv_rho");
+    memory->create(ddk, nmax, "pair:sph3d:ddk");
+    std::fill(ddk, ddk + nmax, 0.0);    // stays 0 for the Molteni form
+  }
+}
+
+void PairSPH3D::particle_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  grow_particle_arrays();
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    press[i] = eos[type[i]].pressure(rho[i]);
+    inv_rho[i] = 1.0 / rho[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPH3D::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (!fix_integrates) {
+    if (!warned_integrator && comm->me == 0)
+      error->warning(FLERR, "pair_style sph3d: no fix sph3d/euler: the densities are not integrated (Eq. 7), "
+                     "only their rates computed");
+    warned_integrator = 1;
+    continuity();    // the rates of this step, from the same x and v as the forces
+  }
+  particle_state();
+
+  // the loops that exist: [list mode][evflag][viscosity][artificial viscosity]
+  typedef void (PairSPH3D::*Loop)(const PairList &);
+#define SPH3D_LOOPS(LIST, EV)                                                                                   \
+  {                                                                                                             \
+    &PairSPH3D::force_loop<LIST, EV, VISC_NONE, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_NONE, 1>,             \
+        &PairSPH3D::force_loop<LIST, EV, VISC_MONAGHAN, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_MONAGHAN, 1>, \
+        &PairSPH3D::force_loop<LIST, EV, VISC_MORRIS, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_MORRIS, 1>      \
+  }
+  static const Loop loops[4][2][6] = {{SPH3D_LOOPS(0, 0), SPH3D_LOOPS(0, 1)},
+                                      {SPH3D_LOOPS(1, 0), SPH3D_LOOPS(1, 1)},
+                                      {SPH3D_LOOPS(2, 0), SPH3D_LOOPS(2, 1)},
+                                      {SPH3D_LOOPS(3, 0), SPH3D_LOOPS(3, 1)}};
+#undef SPH3D_LOOPS
+  const int visc = any_viscosity ? par.viscosity : VISC_NONE;
+  const int av = par.avisc > 0.0;
+  const int mode = list_mode();
+  if (mode == FULL_ORDERED) sort_neighbors();
+  npairs = 0;
+  (this->*loops[mode][evflag ? 1 : 0][2 * visc + av])(lists());
+
+  if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
+    const PairList L = lists();
+    entries = 0;
+    for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
+    entries_at = neighbor->ncalls;
+  }
+  pvector[0] = (double) npairs;
+  pvector[1] = (double) entries;
+  pvector[2] = (double) half.builds;
+  pvector[3] = half.seconds;
+}
+
+/* ----------------------------------------------------------------------
+   the list of the force loop: the support pairs of this step when
+   continuity() left them on the current own list, else the list itself
+------------------------------------------------------------------------- */
+
+int PairSPH3D::list_mode() const
+{
+  if (par.ordered) return FULL_ORDERED;
+  if (!force->newton_pair) return HALF_NEWTON_OFF;
+  if (own_list && own_built == neighbor->ncalls && support.valid(update->ntimestep, own_built)) return OWN_SUPPORT;
+  return HALF_NEWTON_ON;
+}
+
+/* ----------------------------------------------------------------------
+   the lists of the loops: SPH3D's own (rebuilt after each LAMMPS neighbour
+   build) or LAMMPS's
+------------------------------------------------------------------------- */
+
+PairList PairSPH3D::lists()
+{
+  if (own_list) {
+    if (own_built != neighbor->ncalls) {
+      own_built = neighbor->ncalls;
+      half.build(atom->x, atom->type, atom->nlocal, atom->nlocal + atom->nghost, fluid_type,
+                 KernelM5::support * par.h + neighbor->skin);
+      const double f = KernelM5::support * par.h / (KernelM5::support * par.h + neighbor->skin);
+      support.reserve_for(half.entries(), f * f * f);
+    }
+    return half.list();
+  }
+  return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
+/* ----------------------------------------------------------------------
+   summation ordered: every particle sums its neighbours in the order of their
+   atom IDs (then positions, for periodic images of one particle), over a full
+   list, and only into itself. Each sum is then the same sequence of floating-
+   point operations whatever the decomposition, the number of ranks or the
+   local order of atoms: runs on 1 and N ranks agree bit for bit. Sorted once
+   per neighbour list build.
+------------------------------------------------------------------------- */
+
+void PairSPH3D::sort_neighbors()
+{
+  if (sorted_at == neighbor->ncalls) return;
+  sorted_at = neighbor->ncalls;
+  const tagint *tag = atom->tag;
+  double **x = atom->x;
+  auto before = [tag, x](int a, int b) {
+    if (tag[a] != tag[b]) return tag[a] < tag[b];
+    if (x[a][0] != x[b][0]) return x[a][0] < x[b][0];
+    if (x[a][1] != x[b][1]) return x[a][1] < x[b][1];
+    return x[a][2] < x[b][2];
+  };
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    std::sort(jlist, jlist + list->numneigh[i], before);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Eq. (8) over one list. OWN_SUPPORT reads the pairs within the support and
+   their W'(r)/r from continuity() (a buffered, vectorised form of this loop,
+   as in the continuity loop, was measured 50 % slower: the force loop has
+   little arithmetic per gathered value).
+------------------------------------------------------------------------- */
+
+template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(const PairList &L)
+{
+  const double *const xa = atom->x[0];    // LAMMPS's 2-d arrays are contiguous
+  const double *const va = atom->v[0];
+  double *const fa = atom->f[0];
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const double *const mass = atom->mass;
+  const double *const prs = press;
+  const double *const irho = inv_rho;
+  const int nlocal = atom->nlocal;
+  const int n1 = atom->ntypes + 1;
+  const PairConstants kc(par.h, par.eta);
+  // the (b,a) force goes to b too, but for pairs another rank also has
+  constexpr bool third_law = (LIST == HALF_NEWTON_ON || LIST == OWN_SUPPORT);
+  bigint np = 0;
+
+  for (int ii = 0; ii < L.inum; ii++) {
+    const int i = L.ilist[ii];
+    const int itype = type[i];
+    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
+    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
+    const double mi = mass[itype], pi = prs[i], iri = irho[i], rhoi = rho[i];
+    const ForceCoeffs *const c_i = &fcoeff[itype * n1];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+    const int *const jlist = (LIST == OWN_SUPPORT) ? support.j.data() + support.first[ii] : L.firstneigh[i];
+    const double *const dwr_near = (LIST == OWN_SUPPORT) ? support.dwr.data() + support.first[ii] : nullptr;
+    const int jnum = (LIST == OWN_SUPPORT) ? support.num[ii] : L.numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+      double dwr;    // grad_a w_ab = dwr r_ab
+      if (LIST == OWN_SUPPORT) {
+        dwr = dwr_near[jj];
+      } else {
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= kc.cut2) continue;
+        dwr = grad_over_r(rsq, kc);
+      }
+      np++;
+      const int jtype = type[j];
+      const double dvx = vxi - va[3 * j], dvy = vyi - va[3 * j + 1], dvz = vzi - va[3 * j + 2];
+      double fx, fy, fz, fpair;
+      pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, dwr, mi, mass[jtype], pi, prs[j], iri, irho[j], rhoi, rho[j],
+                           c_i[jtype], kc.eta2, fx, fy, fz, fpair);
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      if (third_law || (LIST == HALF_NEWTON_OFF && j < nlocal)) {
+        fa[3 * j] -= fx;
+        fa[3 * j + 1] -= fy;
+        fa[3 * j + 2] -= fz;
+      }
+      if (EVFLAG) {
+        if (LIST == FULL_ORDERED) {
+          // each pair is met from both sides: tally half
+          if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+          else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
+        } else if (VISC == VISC_MORRIS) {
+          ev_tally_xyz(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+        } else {
+          ev_tally(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fpair, dx, dy, dz);
+        }
+      }
+    }
+    fa[3 * i] += fxi;
+    fa[3 * i + 1] += fyi;
+    fa[3 * i + 2] += fzi;
+  }
+  npairs += np;
+}

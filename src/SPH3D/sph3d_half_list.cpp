@@ -1,0 +1,187 @@
+/* SPH3D: the fluid-centred half list, newton on. Every owned and ghost
+   particle is binned into cells of about (2.5h + skin)/2; each owned fluid
+   particle i lists, within 2.5h + skin,
+     - every boundary particle (a fluid-boundary pair is listed only by the
+       rank that owns the fluid particle: boundary particles are never first),
+     - owned fluid j > i, and ghost fluid j above i (z, then y, then x larger:
+       LAMMPS's own rule for half lists with newton on),
+   so each pair of the system appears once on one rank, as in LAMMPS's half
+   lists; ghost forces and drho go back to their owners by reverse
+   communication. The boundary particles (most of the particles of a tank)
+   cost nothing in the build. pair_style sph3d rebuilds it after each LAMMPS
+   neighbour build; docs/benchmarks/README.md has the measured gains. */
+
+#include "sph3d_half_list.h"
+
+#include "sph3d_kernel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+using namespace SPH3D;
+
+/* ----------------------------------------------------------------------
+   the candidates, cell row by cell row, tested without branches: each is
+   written at the end of the list and kept (the end advanced) only when it
+   passes. WRITE = 0 only counts. Returns the entries.
+------------------------------------------------------------------------- */
+
+template <int WRITE>
+size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nlocal, const int *n,
+                                 const std::vector<int> &rows, double rl2, const std::vector<char> &fluid)
+{
+  size_t end = 0;
+  int sink = 0;
+  if (WRITE) ilist.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if (!fluid[type[i]]) continue;
+    if (WRITE) {
+      ilist.push_back(i);
+      first[i] = (int) end;
+    }
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int c = bin_of[i];
+    const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+    for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
+      const int Y = cy + rows[s3], Z = cz + rows[s3 + 1];
+      if (Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
+      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
+      const int crow = (Z * n[1] + Y) * n[0];
+      const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
+      if (WRITE && end + (k1 - k0) > jlist.size()) grow(jlist, end + (k1 - k0));
+      int *const out = WRITE ? jlist.data() : &sink;
+      for (int k = k0; k < k1; k++) {
+        const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
+        const int j = bin_atom[k];
+        // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
+        const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+        const bool fluid_ok = (j < nlocal) ? (j > i) : above;
+        const bool keep = (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        out[WRITE ? end : 0] = j;
+        end += keep;
+      }
+    }
+    if (WRITE) numneigh[i] = (int) end - first[i];
+  }
+  return end;
+}
+
+void FluidHalfList::build(const double *const *x, const int *type, int nlocal, int nall,
+                          const std::vector<char> &fluid, double rl)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  builds++;
+  const double rl2 = rl * rl;
+  numneigh.assign(nlocal, 0);
+  first.assign(nlocal, 0);
+  firstneigh.assign(nlocal, nullptr);
+  ilist.clear();
+  nentries = 0;
+  if (nall == 0) return;
+
+  double lo[3] = {x[0][0], x[0][1], x[0][2]}, hi[3] = {x[0][0], x[0][1], x[0][2]};
+  for (int i = 1; i < nall; i++)
+    for (int d = 0; d < 3; d++) {
+      lo[d] = std::min(lo[d], x[i][d]);
+      hi[d] = std::max(hi[d], x[i][d]);
+    }
+  // cells of rl/2, larger if the particles are so sparse that cells would outnumber them
+  double cell = 0.5 * rl;
+  int n[3];
+  for (;;) {
+    LAMMPS_NS::bigint ncell = 1;
+    for (int d = 0; d < 3; d++) {
+      n[d] = (int) ((hi[d] - lo[d]) / cell) + 1;
+      ncell *= n[d];
+    }
+    if (ncell <= 8 * (LAMMPS_NS::bigint) nall + 1000) break;
+    cell *= 1.5;
+  }
+  const double inv_cell = 1.0 / cell;
+  const int ncell = n[0] * n[1] * n[2];
+  auto coord = [&](double v, int d) { return std::min((int) ((v - lo[d]) * inv_cell), n[d] - 1); };
+
+  bin_of.resize(nall);
+  bin_start.assign(ncell + 1, 0);
+  for (int i = 0; i < nall; i++) {
+    const int c = (coord(x[i][2], 2) * n[1] + coord(x[i][1], 1)) * n[0] + coord(x[i][0], 0);
+    bin_of[i] = c;
+    bin_start[c + 1]++;
+  }
+  for (int c = 0; c < ncell; c++) bin_start[c + 1] += bin_start[c];
+  bin_count.assign(bin_start.begin(), bin_start.end() - 1);    // fill cursors
+  bin_atom.resize(nall);
+  bin_x.resize(3 * (size_t) nall);
+  bin_fluid.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    const int k = bin_count[bin_of[i]]++;
+    bin_atom[k] = i;
+    bin_x[3 * k] = x[i][0];
+    bin_x[3 * k + 1] = x[i][1];
+    bin_x[3 * k + 2] = x[i][2];
+    bin_fluid[k] = fluid[type[i]];
+  }
+
+  // stencil, by rows of cells along x (consecutive in memory): for each
+  // (dy, dz), the cells dx = -r..r that can hold a particle within rl of the
+  // cell's own
+  const int R = (int) std::ceil(rl * inv_cell);
+  std::vector<int> rows;    // dy, dz, r
+  for (int dz = -R; dz <= R; dz++)
+    for (int dy = -R; dy <= R; dy++) {
+      const double gy = std::max(std::abs(dy) - 1, 0) * cell, gz = std::max(std::abs(dz) - 1, 0) * cell;
+      int r = -1;
+      for (int dx = 0; dx <= R; dx++) {
+        const double gx = std::max(dx - 1, 0) * cell;
+        if (gx * gx + gy * gy + gz * gz < rl2) r = dx;
+      }
+      if (r < 0) continue;
+      rows.push_back(dy);
+      rows.push_back(dz);
+      rows.push_back(r);
+    }
+
+  // the first build counts its entries before it stores them, so that the
+  // list is allocated once at its size (growing it step by step touched
+  // several times its size: the peak memory, docs/benchmarks/README.md)
+  if (jlist.empty()) {
+    const size_t count = scan_cells<0>(x, type, nlocal, n, rows, rl2, fluid);
+    jlist.reserve(count + count / 8 + 1024);
+    jlist.resize(jlist.capacity());
+  }
+  nentries = scan_cells<1>(x, type, nlocal, n, rows, rl2, fluid);
+  for (const int i : ilist) firstneigh[i] = jlist.data() + first[i];
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double FluidHalfList::memory_usage() const
+{
+  double bytes = (ilist.capacity() + numneigh.capacity() + jlist.capacity() + first.capacity() +
+                  bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) *
+      sizeof(int);
+  bytes += firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity() + bin_x.capacity() * sizeof(double);
+  return bytes;
+}
+
+/* ----------------------------------------------------------------------
+   the support pairs are at most the entries; allocated once, at the first
+   build, from the volume ratio (2.5h / (2.5h + skin))^3 with a margin, and
+   grown by a quarter in the continuity loop if ever short
+------------------------------------------------------------------------- */
+
+void SupportPairs::reserve_for(size_t entries, double support_fraction)
+{
+  if (!j.empty()) return;
+  const size_t cap = (size_t) (std::min(1.0, 1.1 * support_fraction) * (double) entries) + 1024;
+  j.reserve(cap);
+  j.resize(cap);
+  dwr.reserve(cap);
+  dwr.resize(cap);
+}
+
+double SupportPairs::memory_usage() const
+{
+  return (j.capacity() + first.capacity() + num.capacity()) * sizeof(int) + dwr.capacity() * sizeof(double);
+}

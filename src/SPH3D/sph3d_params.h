@@ -1,0 +1,45 @@
+/* SPH3D: the parameters of pair_style sph3d (its arguments and the per-type
+   coefficients of pair_coeff), one struct that the pair owns and the fixes
+   and computes of the package read through PairSPH3D::params(). */
+
+#ifndef SPH3D_PARAMS_H
+#define SPH3D_PARAMS_H
+
+#include "sph3d_pair_terms.h"
+
+#include <cmath>
+#include <vector>
+
+namespace SPH3D {
+
+enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
+
+struct Params {
+  // pair_style sph3d h [keyword value ...] (docs/pair_sph3d.md)
+  double h = 0.0;                 // smoothing length
+  double kvisc = 0.0;             // K of the viscous term of Eq. (8), final after init
+  int kvisc_user = 0;             // 0: 4(d+2) at init, 1: given, 2: kvisc lattice
+  double eta = 0.1;               // eta/h, regularisation of r^2 in the viscous term
+  int viscosity = VISC_MONAGHAN;  // VISC_MONAGHAN (the paper's Eq. 8) or VISC_MORRIS
+  int ordered = 0;                // summation ordered: atom-ID order over a full list
+  double background = 0.0;        // background pressure added to the EOS (Eq. 2)
+  double avisc = 0.0;             // artificial viscosity alpha (0: off)
+  double ddiff = 0.0;             // density diffusion delta (0: off)
+  int ddiff_form = DD_MOLTENI;    // DD_MOLTENI or DD_FOURTAKAS
+  int wall_slip = 0;              // 1: no viscous term between fluid and boundary particles
+  int wall_tension = 0;           // 1: boundary densities may fall below rho0
+  double cavitation = 0.0;        // with has_cavitation: fluid held where Eq. (2) gives p >= cavitation
+  int has_cavitation = 0;
+
+  // pair_coeff, per type 1..ntypes (index 0 unused)
+  std::vector<int> kind;                   // Kind
+  std::vector<double> rho0, c0, gamma, nu;
+
+  int is_fluid(int itype) const { return kind[itype] == FLUID; }
+  // the particle spacing (m/rho0)^(1/3) of a type of mass m
+  double spacing(int itype, double mass) const { return std::cbrt(mass / rho0[itype]); }
+};
+
+}    // namespace SPH3D
+
+#endif
