@@ -20,7 +20,6 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -32,11 +31,10 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 
-from sph3d import analysis, reference  # noqa: E402
-from sph3d.run import EXAMPLES, lmp_env  # noqa: E402
-from sph3d.validate import (best_lag, machine, marin_heights, rms_window,  # noqa: E402
-                            arrival_time)
-import peer  # noqa: E402
+from sph3d import analysis, lammps_log, provenance, reference  # noqa: E402
+from sph3d.run import EXAMPLES, lmp_env, run_deck  # noqa: E402
+from sph3d.cases.dambreak import arrival_time, marin_heights, rms_window  # noqa: E402
+import lammps_sph_peer as peer  # noqa: E402
 
 DAMBREAK = EXAMPLES / "dambreak" / "in.dambreak"
 H_CHANNEL, UB = 2.0, 1.0
@@ -76,101 +74,25 @@ SIZES = {
 # ---------------------------------------------------------------------------
 # running lmp and reading its log
 
-def lmp_version():
-    """The LAMMPS version SPH3D was built against (sph3d_attach refuses any other)."""
-    try:
-        from sph3d._library import load_library
-        return load_library().sph3d_lammps_version().decode()
-    except Exception:
-        return "unknown"
-
-
-def compiler_flags():
-    """The flags of SPH3D's build (CMake's flags.make) and of the peer (bench/peer/build.sh)."""
-    flags = {"sph3d": "unknown", "peer": "unknown"}
-    fm = ROOT / "build" / "CMakeFiles" / "sph3d.dir" / "flags.make"
-    if fm.is_file():
-        m = re.search(r"^CXX_FLAGS = (.*)$", fm.read_text(), re.M)
-        flags["sph3d"] = m.group(1).strip() if m else "unknown"
-    try:
-        lib = Path(peer.library_path())
-        flags["peer"] = (lib.parent / "flags").read_text().strip()
-    except Exception:
-        pass
-    try:
-        flags["compiler"] = subprocess.run(["c++", "--version"], capture_output=True,
-                                           text=True).stdout.splitlines()[0]
-    except Exception:
-        pass
-    return flags
-
-
 def header():
-    m = machine()
-    m["time"] = time.strftime("%Y-%m-%d %H:%M:%S %Z")
-    return {"machine": m, "lammps": lmp_version(), "flags": compiler_flags()}
+    """The provenance of a result (sph3d.provenance), with the peer's compiler flags."""
+    h = provenance.header()
+    try:
+        h["flags"]["peer"] = (Path(peer.library_path()).parent / "flags").read_text().strip()
+    except Exception:
+        h["flags"]["peer"] = "unknown"
+    return h
 
 
 def run_lmp(deck, wd, variables, nprocs=1, timeout=None):
-    """Runs a deck in wd; returns (log text, peak resident memory in KiB of the
-    largest process, wall seconds). Raises with the log's end on failure."""
-    wd = Path(wd)
-    wd.mkdir(parents=True, exist_ok=True)
-    cmd = ["lmp", "-in", str(deck), "-log", "log.lammps"]
-    variables = dict(variables)
-    variables.setdefault("edir", str(EXAMPLES))    # the decks' shared pieces (examples/common)
-    for k, v in variables.items():
-        cmd += ["-var", str(k), str(v)]
-    if nprocs > 1:
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe", "--bind-to", "none"] + cmd
-    cmd = ["/usr/bin/time", "-o", str(wd / "time.txt"), "-f", "%M %e"] + cmd
-    env = lmp_env()
-    env["PYTHONPATH"] = str(HERE) + os.pathsep + env["PYTHONPATH"]
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=wd, env=env, capture_output=True, text=True, timeout=timeout)
-    wall = time.time() - t0
-    log = (wd / "log.lammps").read_text() if (wd / "log.lammps").is_file() else ""
-    if p.returncode != 0 or "ERROR" in log:
-        raise RuntimeError("lmp failed in %s (rc %d):\n%s\n%s" % (wd, p.returncode, log[-3000:], p.stdout[-2000:]))
-    rss = int((wd / "time.txt").read_text().split()[-2])
-    return log, rss, wall
+    """Runs a deck in wd through the package's runner; returns (log text, peak
+    resident memory in KiB of the largest process, wall seconds)."""
+    r = run_deck(deck, wd, variables, nprocs=nprocs, progress=False, timeout=timeout, measure=True,
+                 env=lmp_env(extra_path=HERE))
+    return Path(r.log).read_text(), r.maxrss_kib, r.wall_s
 
 
-def parse_loop(log):
-    """The last run of a log: loop seconds, ranks, steps, atoms, the timer
-    breakdown (section -> average seconds) and the thermo table."""
-    m = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
-    if not m:
-        raise RuntimeError("no 'Loop time' in the log")
-    t, p, s, n = m[-1]
-    tail = log[log.rindex("Loop time of"):]
-    timers = {}
-    for sec in ("Pair", "Neigh", "Comm", "Output", "Modify"):    # the average over ranks
-        mm = re.search(r"^%s\s*\|\s*(\S+)\s*\|\s*(\S+)" % sec, tail, re.M)
-        if mm:
-            timers[sec] = float(mm.group(2))
-    mm = re.search(r"^Other\s*\|\s*\|\s*(\S+)", tail, re.M)
-    if mm:
-        timers["Other"] = float(mm.group(1))
-    head = log[:log.rindex("Loop time of")]
-    rows, cols = [], None
-    for line in head.splitlines()[::-1]:
-        w = line.split()
-        if w[:1] == ["Step"]:
-            cols = w
-            break
-        try:
-            rows.append([float(x) for x in w])
-        except ValueError:
-            if rows:
-                rows = []
-    rows = rows[::-1]
-    nb = re.findall(r"Total # of neighbors = (\d+)", log)
-    builds = re.findall(r"Neighbor list builds = (\d+)", log)
-    return {"loop_s": float(t), "ranks": int(p), "steps": int(s), "atoms": int(n), "timers": timers,
-            "thermo_cols": cols, "thermo": rows,
-            "lammps_neighbors": int(nb[-1]) if nb else None,
-            "lammps_builds": int(builds[-1]) if builds else None}
+parse_loop = lammps_log.loop    # the last run of a log: loop time, timers, thermo
 
 
 def count_types(data):
@@ -571,7 +493,7 @@ def part_dambreak(cfg, work, out):
 # the paper's full case: 6 s at dr = 55/30 cm on 2 ranks (about 30 min here)
 
 def papercase_summary(v):
-    """The figures of a validate_dambreak result (sph3d.validate), with LAMMPS's
+    """The figures of a validate_dambreak result (sph3d.cases.dambreak), with LAMMPS's
     own memory accounting of the run from its log."""
     log = Path(v["files"]["log"]).read_text()
     mem = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes", log)
@@ -584,13 +506,13 @@ def papercase_summary(v):
 
 
 def part_papercase(cfg, work, out, reuse=None):
-    from sph3d.validate import validate_dambreak
+    from sph3d.cases.dambreak import validate_dambreak
     if reuse:    # a validate_dambreak JSON already run (python3 -m sph3d validate dambreak --size paper --json F)
         v = json.loads(Path(reuse).read_text())
     else:
         v = validate_dambreak(cfg["papercase"], work, nprocs=min(2, os.cpu_count() or 1))
     return write(out, "papercase", dict(papercase_summary(v), what="the MARIN dam break of examples/dambreak at "
-                                        "the given dr for tend, by sph3d.validate.validate_dambreak (probes, "
+                                        "the given dr for tend, by sph3d.cases.dambreak.validate_dambreak (probes, "
                                         "checks and snapshots included), 2 ranks"))
 
 

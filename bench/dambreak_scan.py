@@ -26,7 +26,8 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d.validate import validate_dambreak, write_json  # noqa: E402
+from sph3d.cases.dambreak import validate_dambreak  # noqa: E402
+from sph3d.validate import write_json  # noqa: E402
 
 # name: the deck's -var options (every other option at the deck's default:
 # ddiff 0.1 fourtakas, avisc 0, noslip)

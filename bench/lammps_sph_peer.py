@@ -21,7 +21,7 @@ def library_path():
 
 
 def peer_load(lmp_capsule):
-    """For the deck preamble: python peer_load input 1 SELF format p here "from peer import peer_load"."""
+    """For the deck preamble: python peer_load input 1 SELF format p here "from lammps_sph_peer import peer_load"."""
     global _lib
     if _lib is None:
         _lib = ctypes.CDLL(library_path(), mode=ctypes.RTLD_GLOBAL)

@@ -1,11 +1,9 @@
 """Shared helpers: real Debian lmp / Open MPI / python3-lammps runs, no mocks."""
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -16,6 +14,8 @@ import sph3d  # noqa: E402
 
 PREAMBLE = ('python sph3d_load input 1 SELF format p here "from sph3d import sph3d_load"\n'
             'python sph3d_load invoke\n')
+# the first lines of a small SPH3D deck of the tests (then the region of the box)
+SETUP = "units si\natom_style sph3d\natom_modify map array\nboundary f f f\ncomm_modify vel yes\n"
 
 
 def env():
@@ -28,21 +28,14 @@ def env():
 
 
 def run_lmp(deck, cwd, np_=1, vars_=None, check=True, timeout=900):
-    """Run the stock lmp on a deck file (Path) or deck text (str) in cwd."""
-    cwd = Path(cwd)
-    if isinstance(deck, str):
-        path = cwd / "in.test"
-        path.write_text(deck)
-        deck = path
-    cmd = ["lmp", "-in", str(deck), "-log", str(cwd / "log.lammps"), "-echo", "none"]
-    for k, v in (vars_ or {}).items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = ["mpirun", "-np", str(np_), "--oversubscribe", "--bind-to", "none"] + cmd
-    p = subprocess.run(cmd, cwd=cwd, env=env(), capture_output=True, text=True, timeout=timeout)
-    if check and p.returncode != 0:
-        raise AssertionError("lmp failed (rc=%d):\n%s\n%s" % (p.returncode, p.stdout[-4000:], p.stderr[-4000:]))
-    return p
+    """Run the stock lmp on a deck file (Path) or deck text (str) in cwd, through
+    the package's one runner (sph3d.run.run_deck); a failure with check fails the test."""
+    from sph3d.run import run_deck
+    try:
+        return run_deck(deck, cwd, vars_, nprocs=np_, progress=False, check=check, timeout=timeout,
+                        echo="none", env=env())
+    except RuntimeError as e:
+        raise AssertionError(str(e))
 
 
 def read_dump_last(path):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sph3d import analysis, reference
-from sph3d.validate import observed_order
+from sph3d.cases.poiseuille import observed_order
 
 H, NU, F = 2.0, 0.01, 3.0e-4
 

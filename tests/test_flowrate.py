@@ -14,26 +14,15 @@ U0 / mean_k(z_k (H-z_k)/(2 nu)) (= 8.05 here, against 12 nu U_b/H^2 = 8)."""
 import numpy as np
 
 from conftest import EXAMPLES, PREAMBLE, run_lmp
+from sph3d import lammps_log
 
 N = 12
 DECK = EXAMPLES / "poiseuille" / "in.poiseuille"
 
 
-def thermo(log):
-    lines = log.splitlines()
-    out = []
-    for i, l in enumerate(lines):
-        if l.split()[:2] == ["Step", "Time"]:
-            for r in lines[i + 1:]:
-                if r.startswith("Loop"):
-                    break
-                out.append([float(x) for x in r.split()])
-    return np.array(out)
-
-
 def test_flowrate_channel(tmp_path):
     run_lmp(DECK, tmp_path, vars_=dict(H=1, nu=1, ub=2.0 / 3.0, tend=1.5, N=N, visc="morris", drive="flowrate"))
-    th = thermo((tmp_path / "log.lammps").read_text())
+    th = lammps_log.thermo(tmp_path / "log.lammps")[1]
     u0 = 2.0 / 3.0 * N / (N - 1)   # the fix's target: the deck's U_b N/(N-1)
     half = th[len(th) // 2:]
     assert np.all(np.abs(half[:, 4] / u0 - 1) < 0.01)
@@ -67,10 +56,10 @@ thermo 10
 run {n}
 """
     dt = 0.125 * (1.2 / N) ** 2
-    a = thermo((tmp_path / "whole" / "log.lammps").read_text())[-1]
+    a = lammps_log.thermo(tmp_path / "whole" / "log.lammps")[1][-1]
     nrun = int(a[0])
     run_lmp(second.format(dt=dt, n=nrun - nrun // 2), tmp_path / "split")
-    b = thermo((tmp_path / "split" / "log.lammps").read_text())[-1]
+    b = lammps_log.thermo(tmp_path / "split" / "log.lammps")[1][-1]
     assert a[0] == b[0] == nrun
     assert abs(a[3] - b[3]) <= 1e-10 * abs(a[3]) and abs(a[4] - b[4]) <= 1e-12
 
@@ -82,7 +71,7 @@ def test_flowrate_from_python(tmp_path):
     from lammps import lammps
     v = dict(H=1, nu=1, ub=2.0 / 3.0, tend=0.1, N=N, visc="morris", drive="flowrate")
     run_lmp(DECK, tmp_path, vars_=v)
-    a = thermo((tmp_path / "log.lammps").read_text())[-1]
+    a = lammps_log.thermo(tmp_path / "log.lammps")[1][-1]
     args = ["-log", "none", "-screen", "none"]
     for k, x in v.items():
         args += ["-var", k, str(x)]

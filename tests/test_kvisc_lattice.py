@@ -14,8 +14,9 @@ import re
 import numpy as np
 import pytest
 
-from conftest import PREAMBLE, run_lmp
+from conftest import PREAMBLE, SETUP, run_lmp
 from sph_reference import SIGMA3, dw
+from sph3d import lammps_log
 
 DR, NU = 0.01, 1.0e-3
 
@@ -39,13 +40,7 @@ def k_lattice(hfac, eta=0.1):
 @pytest.mark.parametrize("hfac", [1.2, 1.5])
 @pytest.mark.parametrize("kvisc", ["lattice", "20"])
 def test_quadratic_flow_is_exact(tmp_path, hfac, kvisc):
-    deck = PREAMBLE + f"""
-units si
-atom_style sph3d
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -0.1 0.1 -0.1 0.1 -0.1 0.1 units box
+    deck = PREAMBLE + SETUP + f"""region box block -0.1 0.1 -0.1 0.1 -0.1 0.1 units box
 create_box 1 box
 lattice sc {DR} origin 0.0 0.0 0.0
 region blk block -0.075 0.075 -0.075 0.075 -0.075 0.075 units box
@@ -65,7 +60,7 @@ run 0
 """
     run_lmp(deck, tmp_path)
     log = (tmp_path / "log.lammps").read_text()
-    fx = float(log.split("Step")[-1].split()[2])
+    fx = float(lammps_log.column(log, "c_f")[-1])
     ax = fx / (1000.0 * DR ** 3)
     K = k_lattice(hfac)
     if kvisc == "lattice":

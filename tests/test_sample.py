@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, run_lmp
+from sph3d import lammps_log
 
 
 def deck(adaptive, T, steps):
@@ -21,22 +22,11 @@ def deck(adaptive, T, steps):
     return text.replace("run            ${nrun}", extra + "run %d" % steps)
 
 
-def thermo_rows(log):
-    lines = log.splitlines()
-    i = next(k for k, l in enumerate(lines) if l.split()[:2] == ["Step", "Time"])
-    rows = []
-    for l in lines[i + 1:]:
-        if l.startswith("Loop"):
-            break
-        rows.append([float(x) for x in l.split()])
-    return np.array(rows)
-
-
 @pytest.mark.parametrize("adaptive", [True, False])
 def test_output_at_physical_times(tmp_path, adaptive):
     T = 0.0123     # not a multiple of the step
     run_lmp(deck(adaptive, T, 250), tmp_path, vars_={"dr": 0.02})
-    rows = thermo_rows((tmp_path / "log.lammps").read_text())
+    rows = lammps_log.thermo(tmp_path / "log.lammps", run=0)[1]
     samples = rows[:-1]                      # the last row is the end of the run
     k = np.round(samples[:, 1] / T)
     assert np.array_equal(k, np.arange(len(samples)))

@@ -1,0 +1,226 @@
+"""The MARIN dam break with a box (§8): examples/dambreak/in.dambreak against
+the measured water heights H2, H4 and pressures P1, P2 (Kleefsman et al. 2005).
+
+    /usr/bin/python3 -m sph3d validate dambreak --size quick|default|paper --json F --plot F
+"""
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from .. import analysis, lammps_log, provenance
+from ..run import EXAMPLES, run_deck
+
+
+DAMBREAK_SIZES = {"quick": {"dr": 0.08, "tend": 1.2}, "default": {"dr": 0.04, "tend": 6.0},
+                  "paper": {"dr": 0.55 / 30, "tend": 6.0}}
+MARIN_CSV = EXAMPLES / "dambreak" / "marin_water_height_H2_H4.csv"
+
+
+def marin_heights():
+    """Measured H2, H4 (Kleefsman et al. 2005, as distributed by SPHERIC): t, H2, H4."""
+    a = np.loadtxt(MARIN_CSV, delimiter=",", comments="#", skiprows=4)
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def arrival_time(t, h, threshold=0.02):
+    i = np.argmax(h > threshold)
+    return float(t[i]) if h[i] > threshold else None
+
+
+def rms_window(ts, hs, te, he, t0, t1):
+    m = (ts >= t0) & (ts <= t1)
+    if m.sum() < 2:
+        return None
+    return float(np.sqrt(np.mean((hs[m] - np.interp(ts[m], te, he)) ** 2)))
+
+
+def best_lag(ts, hs, te, he, t0, t1, maxlag=1.0, step=0.005):
+    """The lag L (s) minimising the RMS of sim(t) - exp(t - L) over [t0, t1]:
+    positive when the simulation is late."""
+    m = (ts >= t0) & (ts <= t1)
+    if m.sum() < 10:
+        return None, None
+    lags = np.arange(-maxlag, maxlag + step / 2, step)
+    errs = [np.sqrt(np.mean((hs[m] - np.interp(ts[m] - L, te, he)) ** 2)) for L in lags]
+    k = int(np.argmin(errs))
+    return float(lags[k]), float(errs[k])
+
+
+HEIGHT_PROBES = ("H1", "H2", "H3", "H4")
+PRESSURE_PROBES = ("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8")
+MARIN_P_CSV = EXAMPLES / "dambreak" / "marin_pressure_P1_P2.csv"
+
+
+def marin_pressures():
+    """Measured P1, P2 on the box face (as distributed: dry sensors read -30 to -50 Pa): t, P1, P2."""
+    a = np.loadtxt(MARIN_P_CSV, delimiter=",", comments="#", skiprows=4)
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def moving_mean(t, p, width):
+    """The mean of p over [t - width/2, t + width/2] at each sample (trapezoidal
+    on the samples' own times), as a sensor integrating over ``width`` reads."""
+    t = np.asarray(t, float)
+    p = np.asarray(p, float)
+    c = np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
+    lo = np.clip(t - 0.5 * width, t[0], t[-1])
+    hi = np.clip(t + 0.5 * width, t[0], t[-1])
+    span = hi - lo
+    out = np.interp(hi, t, c) - np.interp(lo, t, c)
+    return np.where(span > 0, out / np.where(span > 0, span, 1.0), p)
+
+
+def pressure_figures(t, p):
+    """peak, its time, the peak of the 5-ms mean and its time, the mean over 1-2.5 s."""
+    t = np.asarray(t, float)
+    p = np.asarray(p, float)
+    k = int(np.argmax(p))
+    p5 = moving_mean(t, p, 0.005)
+    k5 = int(np.argmax(p5))
+    m = (t >= 1.0) & (t <= 2.5)
+    return {"peak": float(p[k]), "peak_time": float(t[k]), "peak_5ms": float(p5[k5]),
+            "peak_5ms_time": float(t[k5]), "mean_1_2.5": float(p[m].mean()) if m.any() else None}
+
+
+def height_figures(ts, hs, te=None, he=None):
+    out = {"arrival": arrival_time(ts, hs)}
+    if te is None:
+        out.update({"rms_0_2.5": None, "rms_2.5_6": None, "lag_2.5_6": None, "measured": None})
+        return out
+    lag, lag_rms = best_lag(ts, hs, te, he, 2.5, 6.0)
+    out.update({"rms_0_2.5": rms_window(ts, hs, te, he, 0.0, 2.5),
+                "rms_2.5_6": rms_window(ts, hs, te, he, 2.5, 6.0),
+                "lag_2.5_6": lag, "rms_2.5_6_aligned": lag_rms,
+                "measured": {"arrival": arrival_time(te, he)}})
+    out["arrival_measured"] = out["measured"]["arrival"]
+    out["arrival_error"] = (None if out["arrival"] is None or out["arrival_measured"] is None
+                            else out["arrival"] - out["arrival_measured"])
+    return out
+
+
+def hanging_counts(dump, dr, wx0=1.992, Lx=3.22, Ly=1.0):
+    """Fluid particles held on the tank's vertical walls (analysis.hanging_on_walls)
+    in each frame of the fluid dump: [(time step, count)]."""
+    out = []
+    lines = Path(dump).read_text().splitlines()
+    heads = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
+    for i0 in heads:
+        step = int(lines[i0 - 7])
+        n = int(lines[i0 - 5])
+        cols = lines[i0].split()[2:]
+        a = np.array([l.split() for l in lines[i0 + 1:i0 + 1 + n]], dtype=float)
+        pos = a[:, [cols.index("x"), cols.index("y"), cols.index("z")]]
+        walls = [(0, 0.0, 1), (0, Lx, -1), (1, 0.0, 1), (1, Ly, -1)]
+        cnt, _ = analysis.hanging_on_walls(pos, dr, walls)
+        out.append((step, cnt))
+    return out
+
+
+def validate_dambreak(size, workdir, nprocs=2, extra=None):
+    cfg = DAMBREAK_SIZES[size]
+    wd = Path(workdir) / ("dambreak_%s" % size)
+    variables = {"dr": cfg["dr"], "tend": cfg["tend"], "snapshots": "yes"}
+    variables.update(extra or {})
+    res = run_deck(EXAMPLES / "dambreak" / "in.dambreak", wd, nprocs=nprocs, tend=cfg["tend"], variables=variables)
+    _, hts = analysis.read_ave_time(wd / "dambreak.heights")
+    _, htop = analysis.read_ave_time(wd / "dambreak.heights_top")
+    _, prs = analysis.read_ave_time(wd / "dambreak.pressures")
+    _, chk = analysis.read_ave_time(wd / "dambreak.checks")
+    te, h2e, h4e = marin_heights()
+    tpe, p1e, p2e = marin_pressures()
+    measured_h = {"H2": h2e, "H4": h4e}
+    measured_p = {"P1": p1e, "P2": p2e}
+    ts = hts[:, 0]
+    dr = float(variables["dr"])
+    out = {"case": "dambreak", "size": size, "dr": dr, "ranks": nprocs, "machine": provenance.machine(),
+           "tend": float(ts[-1]), "wall_s": res["wall_s"], "steps": res["steps"], "options": variables}
+    lp = lammps_log.loop(res["log"])
+    loop, procs, steps, natoms = lp["loop_s"], lp["ranks"], lp["steps"], lp["atoms"]
+    out.update({"particles": natoms, "fluid_particles": int(chk[0, 1]), "steps": steps, "loop_s": loop})
+    m = re.search(r"fluid volume ([0-9.eE+-]+) m\^3, physical ([0-9.eE+-]+) m\^3", Path(res["log"]).read_text())
+    out["fluid_volume"], out["fluid_volume_physical"] = float(m.group(1)), float(m.group(2))
+    out["height_mode"] = "integral"
+    out["heights_top"] = {}
+    for k, name in enumerate(HEIGHT_PROBES):
+        he = measured_h.get(name)
+        out[name] = height_figures(ts, hts[:, k + 1], te if he is not None else None, he)
+        out["heights_top"][name] = height_figures(htop[:, 0], htop[:, k + 1], te if he is not None else None, he)
+    tp = prs[:, 0]
+    for k, name in enumerate(PRESSURE_PROBES):
+        out[name] = pressure_figures(tp, prs[:, k + 1])
+        pe = measured_p.get(name)
+        if pe is not None:
+            meas = pressure_figures(tpe, pe)
+            out[name]["measured"] = meas
+            out[name]["peak_5ms_error"] = out[name]["peak_5ms"] / meas["peak_5ms"] - 1.0
+            out[name]["peak_5ms_time_error"] = out[name]["peak_5ms_time"] - meas["peak_5ms_time"]
+            if meas["mean_1_2.5"] and out[name]["mean_1_2.5"] is not None:
+                out[name]["mean_1_2.5_error"] = out[name]["mean_1_2.5"] / meas["mean_1_2.5"] - 1.0
+        else:
+            out[name]["measured"] = None
+    hang = hanging_counts(wd / "dambreak.fluid.dump", dr) if (wd / "dambreak.fluid.dump").exists() else []
+    out["checks"] = {"fluid_count_min": int(chk[:, 1].min()), "fluid_count_max": int(chk[:, 1].max()),
+                     "inside_walls_max": int(chk[:, 2].max()), "above_roof_max": int(chk[:, 3].max()),
+                     "hanging_reservoir_max": int(chk[:, 4].max()),
+                     "hanging_on_walls": [{"step": s_, "count": c_} for s_, c_ in hang],
+                     "nan": bool(not np.all(np.isfinite(hts[:, 1:])) or not np.all(np.isfinite(prs[:, 1:])))}
+    out["files"] = {"heights": str(wd / "dambreak.heights"), "heights_top": str(wd / "dambreak.heights_top"),
+                    "pressures": str(wd / "dambreak.pressures"), "checks": str(wd / "dambreak.checks"),
+                    "fluid_dump": str(wd / "dambreak.fluid.dump"), "log": res["log"],
+                    "snapshots": sorted(str(p) for p in wd.glob("snap_*.png"))}
+    out["series"] = {"t": ts.tolist()}
+    for k, name in enumerate(HEIGHT_PROBES):
+        out["series"][name] = hts[:, k + 1].tolist()
+        out["series"][name + "_top"] = htop[:, k + 1].tolist()
+    out["series"]["tp"] = tp.tolist()
+    for k, name in enumerate(PRESSURE_PROBES[:2]):
+        out["series"][name] = prs[:, k + 1].tolist()
+    return out
+
+
+def plot_dambreak(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    te, h2e, h4e = marin_heights()
+    tpe, p1e, p2e = marin_pressures()
+    s = res["series"]
+    fig, ax = plt.subplots(4, 1, figsize=(10, 12), sharex=True)
+    xmax = max(6.0, res["tend"]) if res["tend"] > 1 else res["tend"] + 0.2
+    for a, name, he in ((ax[0], "H4", h4e), (ax[1], "H2", h2e)):
+        a.plot(te, he, "k-", lw=1, label="experiment (MARIN)")
+        a.plot(s["t"], s[name], "C0-", lw=1.3, label="SPH3D, wetted length (mode integral), dr = %.3g m" % res["dr"])
+        a.plot(s["t"], s[name + "_top"], "C1-", lw=0.7, alpha=0.7, label="SPH3D, mode top")
+        r = res[name]
+        txt = "RMS 0-2.5 s: %s m" % ("%.3f" % r["rms_0_2.5"] if r["rms_0_2.5"] is not None else "-")
+        if r["rms_2.5_6"] is not None:
+            txt += ", 2.5-6 s: %.3f m, lag %+.2f s" % (r["rms_2.5_6"], r["lag_2.5_6"])
+        a.set_title("water height at %s   (%s)" % (name, txt), fontsize=9)
+        a.set_ylabel("height (m)")
+        a.legend(fontsize=8)
+    for a, name, pe in ((ax[2], "P1", p1e), (ax[3], "P2", p2e)):
+        a.plot(tpe, pe, "k-", lw=0.8, label="experiment (MARIN)")
+        a.plot(s["tp"], s[name], "C0-", lw=0.8, label="SPH3D at the wall, dr = %.3g m" % res["dr"])
+        r = res[name]
+        a.set_title("pressure at %s   (5-ms peak %.0f Pa at %.3f s, measured %.0f Pa at %.3f s; mean 1-2.5 s %s Pa, "
+                    "measured %.0f Pa)" % (name, r["peak_5ms"], r["peak_5ms_time"], r["measured"]["peak_5ms"],
+                                          r["measured"]["peak_5ms_time"],
+                                          "-" if r["mean_1_2.5"] is None else "%.0f" % r["mean_1_2.5"],
+                                          r["measured"]["mean_1_2.5"]), fontsize=8)
+        a.set_ylabel("pressure (Pa)")
+        top = 2.5 * r["measured"]["peak_5ms"]
+        if max(s[name]) > top:    # the impact spike of the weakly compressible water: clipped, marked
+            a.set_ylim(-0.5 * r["measured"]["peak_5ms"], top)
+            a.annotate("SPH3D impact spike to %.0f kPa (clipped)" % (max(s[name]) / 1000),
+                       (s["tp"][int(np.argmax(s[name]))], 0.95 * top), fontsize=8, color="C0")
+        a.legend(fontsize=8)
+    for a in ax:
+        a.set_xlim(0, xmax)
+    ax[-1].set_xlabel("time (s)")
+    fig.suptitle("SPH3D, MARIN dam break with a box, %d particles, %s, %s" % (
+        res["particles"], res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,94 @@
+"""Reading a LAMMPS log: the thermo table of each run and the summary of the
+last run's loop. The one log reader of the package (validations, benchmarks
+and tests use it). ``log`` is a path (str or Path) or the log's text."""
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def text(log):
+    """The log's text, from a path or the text itself."""
+    if isinstance(log, Path):
+        return log.read_text()
+    if "\n" not in log and Path(log).is_file():
+        return Path(log).read_text()
+    return log
+
+
+def thermo_tables(log):
+    """Every thermo table of the log, in run order: [(columns, rows)], rows a
+    2-D float array (a table ends at 'Loop time', a warning or any line that
+    is not a row of numbers of the header's width)."""
+    lines = text(log).splitlines()
+    tables = []
+    k = 0
+    while k < len(lines):
+        words = lines[k].split()
+        if words[:1] == ["Step"]:
+            cols, rows = words, []
+            k += 1
+            while k < len(lines):
+                w = lines[k].split()
+                if len(w) != len(cols):
+                    break
+                try:
+                    rows.append([float(x) for x in w])
+                except ValueError:
+                    break
+                k += 1
+            tables.append((cols, np.array(rows, dtype=float).reshape(-1, len(cols))))
+            continue
+        k += 1
+    return tables
+
+
+def thermo(log, run=None):
+    """(columns, rows) of one run's thermo table (run = 0, 1, ..., -1), or with
+    run=None the rows of every run with the first run's columns, concatenated."""
+    tables = thermo_tables(log)
+    if not tables:
+        raise ValueError("no thermo table in the log")
+    if run is not None:
+        return tables[run]
+    cols = tables[0][0]
+    rows = [r for c, r in tables if c == cols]
+    return cols, np.concatenate(rows) if rows else np.zeros((0, len(cols)))
+
+
+def column(log, name, run=None):
+    """One thermo column (by its header name) as an array."""
+    cols, rows = thermo(log, run)
+    return rows[:, cols.index(name)]
+
+
+def loop(log):
+    """The last run: loop seconds, ranks, steps, atoms, LAMMPS's timer breakdown
+    (section -> seconds averaged over ranks), its neighbour counts, and its
+    thermo table (thermo_cols, thermo)."""
+    t = text(log)
+    m = LOOP.findall(t)
+    if not m:
+        raise ValueError("no 'Loop time' in the log")
+    secs, ranks, steps, atoms = m[-1]
+    at = t.rindex("Loop time of")
+    tail = t[at:]
+    timers = {}
+    for sec in ("Pair", "Neigh", "Comm", "Output", "Modify"):
+        mm = re.search(r"^%s\s*\|\s*(\S+)\s*\|\s*(\S+)" % sec, tail, re.M)
+        if mm:
+            timers[sec] = float(mm.group(2))
+    mm = re.search(r"^Other\s*\|\s*\|\s*(\S+)", tail, re.M)
+    if mm:
+        timers["Other"] = float(mm.group(1))
+    tables = thermo_tables(t[:at])
+    cols, rows = tables[-1] if tables else (None, np.zeros((0, 0)))
+    nb = re.findall(r"Total # of neighbors = (\d+)", t)
+    builds = re.findall(r"Neighbor list builds = (\d+)", t)
+    return {"loop_s": float(secs), "ranks": int(ranks), "steps": int(steps), "atoms": int(atoms),
+            "timers": timers, "thermo_cols": cols, "thermo": rows.tolist(),
+            "lammps_neighbors": int(nb[-1]) if nb else None,
+            "lammps_builds": int(builds[-1]) if builds else None}

@@ -1,0 +1,61 @@
+"""The package's one runner (sph3d.run.run_deck) and one log reader
+(sph3d.lammps_log) on real lmp runs: the Run it returns, the thermo tables of
+a log with two runs, a failed deck (raised with check, returned without), and
+a run killed at its timeout."""
+
+import time
+
+import numpy as np
+import pytest
+
+from conftest import PREAMBLE, SETUP
+from sph3d import lammps_log
+from sph3d.run import run_deck
+
+# 27 fluid particles at rest, two runs of 20 and 30 steps, thermo every 10
+DECK = PREAMBLE + SETUP + """region box block 0 1 0 1 0 1
+create_box 1 box
+lattice sc 0.1 origin 0.5 0.5 0.5
+region blk block 0.3 0.6 0.3 0.6 0.3 0.6 units box
+create_atoms 1 region blk
+mass 1 1.0
+pair_style sph3d 0.12
+pair_coeff 1 1 fluid 1000 10 7 1.0e-6
+fix step all sph3d/euler
+timestep 1.0e-4
+thermo_style custom step time atoms
+thermo 10
+run ${n1}
+run 30
+"""
+
+
+def test_run_and_log(tmp_path):
+    r = run_deck(DECK, tmp_path, {"n1": 20}, progress=False)
+    assert r.returncode == 0 and r.ranks == 1
+    assert r.particles == 27                      # "Created 27 atoms"
+    assert r.steps == 50                          # the last thermo step of the two runs
+    assert r.log == tmp_path / "log.lammps" and r.log.is_file()
+    tables = lammps_log.thermo_tables(r.log)
+    assert [list(t[1][:, 0]) for t in tables] == [[0, 10, 20], [20, 30, 40, 50]]
+    cols, rows = lammps_log.thermo(r.log)         # both runs, concatenated
+    assert cols == ["Step", "Time", "Atoms"] and rows.shape == (7, 3)
+    assert np.allclose(lammps_log.column(r.log, "Time", run=-1), 1.0e-4 * np.array([20, 30, 40, 50]))
+    lp = lammps_log.loop(r.log.read_text())       # the text works as well as the path
+    assert (lp["steps"], lp["atoms"], lp["ranks"]) == (30, 27, 1)
+    assert lp["loop_s"] > 0 and "Pair" in lp["timers"]
+
+
+def test_failed_deck(tmp_path):
+    bad = DECK.replace("pair_style sph3d 0.12", "pair_style sph3d 0.12 nonsense 1")
+    with pytest.raises(RuntimeError, match="unknown keyword 'nonsense'"):
+        run_deck(bad, tmp_path / "a", {"n1": 20}, progress=False)
+    r = run_deck(bad, tmp_path / "b", {"n1": 20}, progress=False, check=False)
+    assert r.returncode != 0 and "ERROR" in r.output
+
+
+def test_timeout_kills(tmp_path):
+    t0 = time.time()
+    with pytest.raises(RuntimeError, match="ran past"):
+        run_deck(DECK, tmp_path, {"n1": 100000000}, progress=False, timeout=5)
+    assert time.time() - t0 < 60      # killed at 5 s, not run to its end (hours)
