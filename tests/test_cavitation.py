@@ -15,13 +15,9 @@ sit on it. The floor is an assignment: exact to rounding (1e-12).
 
 import numpy as np
 
-from conftest import PREAMBLE, run_lmp
+from conftest import PREAMBLE, SETUP, run_lmp
 
-DECK = PREAMBLE + """units si
-atom_style sph3d
-boundary f f f
-comm_modify vel yes
-region box block 0 1 0 1 0 1
+DECK = PREAMBLE + SETUP + """region box block 0 1 0 1 0 1
 create_box 1 box
 lattice custom 1.0 a1 0.01 0 0 a2 0 0.01 0 a3 0 0 0.01 basis 0 0 0
 region blk block 0.48 0.52 0.48 0.52 0.48 0.52 units box

@@ -6,17 +6,13 @@ steps (measured: ~1e-15)."""
 import numpy as np
 import pytest
 
+from conftest import SETUP
+
 
 @pytest.mark.parametrize("form,summation", [("monaghan", "fast"), ("morris", "fast"), ("monaghan", "ordered")])
 def test_blob_momentum(lammps_instance, form, summation):
     L = lammps_instance
-    L.commands_string(f"""
-units si
-atom_style sph3d
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -1 1 -1 1 -1 1
+    L.commands_string(SETUP + f"""region box block -1 1 -1 1 -1 1
 create_box 1 box
 lattice sc 0.01
 region blob sphere 0 0 0 0.05 units box

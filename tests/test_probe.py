@@ -23,18 +23,14 @@ answers (in-process LAMMPS, run 0: the state is exactly the one set).
 import numpy as np
 import pytest
 
+from conftest import SETUP
+
 G, RHO0, C0 = 9.81, 1000.0, 20.0
 
 
 def block(L, dr, hfac, depth, extra="", mode="top"):
     B = RHO0 * C0 ** 2 / 7
-    L.commands_string(f"""
-units si
-atom_style sph3d
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -0.5 1.5 -0.5 1.5 -0.5 1.5 units box
+    L.commands_string(SETUP + f"""region box block -0.5 1.5 -0.5 1.5 -0.5 1.5 units box
 create_box 1 box
 lattice sc {dr} origin 0.5 0.5 0.5
 region fl block 0 1 0 1 0 {depth} units box

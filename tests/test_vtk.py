@@ -17,13 +17,9 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import PREAMBLE, env, run_lmp
+from conftest import PREAMBLE, SETUP, env, run_lmp
 
-DECK = PREAMBLE + """units si
-atom_style sph3d
-boundary f f f
-comm_modify vel yes
-region box block 0 0.3 0 0.3 0 0.3
+DECK = PREAMBLE + SETUP + """region box block 0 0.3 0 0.3 0 0.3
 create_box 1 box
 lattice custom 1.0 a1 0.02 0 0 a2 0 0.02 0 a3 0 0 0.02 basis 0.5 0.5 0.5
 region blk block 0.06 0.2 0.06 0.2 0.06 0.2 units box
