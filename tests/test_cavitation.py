@@ -13,6 +13,8 @@ below 0.8 rho0, far under rho(P) = 0.940 rho0 for P = -50 Pa
 sit on it. The floor is an assignment: exact to rounding (1e-12).
 """
 
+import re
+
 import numpy as np
 
 from conftest import PREAMBLE, SETUP, run_lmp
@@ -55,7 +57,7 @@ def test_cavitation_floor(tmp_path):
     B = 1000.0 * 1.0 ** 2 / 7.0
     P = -50.0
     floor = 1000.0 * (1.0 + P / B) ** (1.0 / 7.0)
-    free = final_rho(tmp_path / "free", "")
+    free = final_rho(tmp_path / "free", "densitybound 0.05 none")    # no hard bound: the paper's scheme
     cav = final_rho(tmp_path / "cav", "cavitation %g" % P)
     # the paper's scheme: the fragment's density falls far below the floor
     assert free.min() < 0.8 * 1000.0, free.min()
@@ -66,3 +68,20 @@ def test_cavitation_floor(tmp_path):
     assert abs(B * ((floor / 1000.0) ** 7 - 1.0) - P) < 1e-9 * abs(P)
     log = (tmp_path / "cav" / "log.lammps").read_text()
     assert "cavitation at p = -50: fluid type 1 held at rho >= %.6g" % floor in log
+
+
+def test_density_bound_stops_the_runaway(tmp_path):
+    """Without the floor and with the default densitybound (W 0.05, H 0.3) the same
+    fragment first warns (once) and then stops at |rho/rho0 - 1| > 0.3 with an
+    error naming the particle, the step and its density: it fell below 0.8 rho0
+    above, so the hard bound must be met before the run's 200 steps end."""
+    p = run_lmp(DECK.format(extra=""), tmp_path, check=False)
+    out = p.stdout + p.stderr
+    assert p.returncode != 0, out[-2000:]
+    assert out.count("WARNING: pair_style sph3d: at step") == 1, out[-3000:]
+    assert "beyond densitybound W = 0.05" not in out    # (the warning says 'more than densitybound W')
+    m = re.search(r"ERROR on proc \d+: pair_style sph3d: fluid particle (\d+) at step (\d+), t = \S+: rho = (\S+), "
+                  r"rho/rho0 - 1 = (\S+) beyond densitybound H = 0.3", out)
+    assert m, out[-3000:]
+    assert 0 < int(m.group(2)) < 200 and float(m.group(4)) < -0.3
+    assert abs(float(m.group(3)) / 1000.0 - 1.0 - float(m.group(4))) < 1e-3

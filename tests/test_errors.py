@@ -135,17 +135,75 @@ CASES = [
     (dict(extra="fix 1 all sph3d/sample 0.1 every 2"), "fix sph3d/sample: unknown keyword 'every'"),
     (dict(extra="fix 1 all sph3d/sample 0.1\nfix 2 all sph3d/dt"),
      "fix sph3d/sample 1 must be defined after fix sph3d/dt 2"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 start"), "fix sph3d/sample: keyword 'start' needs a value"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 thermo"), "fix sph3d/sample: keyword 'thermo' needs yes or no"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file /nonexistent/dir/out.txt v_x"),
+     "fix sph3d/sample: cannot open file /nonexistent/dir/out.txt"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt v_nosuch"), "fix sph3d/sample: no variable nosuch"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt c_nosuch"), "fix sph3d/sample: no compute nosuch"),
+    (dict(extra="compute ke all ke/atom\nfix 1 all sph3d/sample 0.1 file out.txt c_ke"),
+     "fix sph3d/sample: compute ke has no global scalar or vector"),
+    # the remaining messages of the styles
+    (dict(extra="compute p all sph3d/probe pressure 0.5 0.5 0.5 extrapolate"),
+     "compute sph3d/probe: 'extrapolate' needs hydrostatic or dynamic"),
+    (dict(extra="compute p all sph3d/probe height 0.5 0.5 zrange 0"), "compute sph3d/probe: 'zrange' needs zlo zhi"),
+    (dict(pair_style="pair_style sph3d 0.03 densitybound 0 0.3"), "pair_style sph3d: densitybound W must be > 0, got 0"),
+    (dict(pair_style="pair_style sph3d 0.03 densitybound 0.1 0.05"),
+     "pair_style sph3d: densitybound H must be > W = 0.1 or none, got 0.05"),
+    (dict(pair_style="pair_style sph3d 0.03 densitybound 0.1"),
+     "pair_style sph3d: keyword 'densitybound' needs two values (W H)"),
+    (dict(pair_style="pair_style sph3d 0.03 densitybound 0.1 huge"), "Expected floating point parameter instead of 'huge'"),
+    (dict(pair_style="pair_style sph3d 0.03 intrusion warn"),
+     "pair_style sph3d: intrusion must be ignore or error, got 'warn'"),
+    (dict(coeffs="pair_coeff 1 1"), "pair_coeff sph3d: expected I J kind rho0 c0 gamma [nu], got 2 arguments"),
+    (dict(coeffs="pair_coeff 1 1 solid 1000 10 7"),
+     "pair_coeff sph3d: unknown particle kind 'solid', expected fluid, wall or fictitious"),
+    (dict(atom_style="hybrid sph3d sphere"), "pair_style sph3d uses per-type masses; this atom style has per-atom masses"),
+    (dict(pair_style="pair_style sph3d 0.001 kvisc lattice"),
+     "pair_style sph3d: kvisc lattice: no lattice neighbour within the support (h = 0.001 against the spacing 0.01"),
+    # two particles at one position (checked at the run's first list build)
+    (dict(extra="create_atoms 1 single 0.5 0.5 0.5 units box"),
+     "pair_style sph3d: particles 1 and 3 are at the same position (0.5, 0.5, 0.5)"),
+    # a fluid particle inside a wall: within 0.75 spacing of a fictitious particle
+    (dict(coeffs="pair_coeff 1 1 fluid 1000 10 7 1e-6\npair_coeff 2 2 fictitious 1000 10 7", extra="set atom 2 x 0.505"),
+     "pair_style sph3d: fluid particle 1 at step 0, t = 0, x = (0.5, 0.5, 0.5), u = (0, 0, 0) is inside a wall: "
+     "0.5 spacings from fictitious particle 2"),
 ]
+
+# every numeric argument of every style, given a word, nan and inf: LAMMPS's own
+# check names the value, and its 'Last command' line the style and the argument
+NUMERIC = [
+    ("pair_style", "pair_style sph3d {v}"), ("pair_style", "pair_style sph3d 0.03 kvisc {v}"),
+    ("pair_style", "pair_style sph3d 0.03 eta {v}"), ("pair_style", "pair_style sph3d 0.03 background {v}"),
+    ("pair_style", "pair_style sph3d 0.03 avisc {v}"), ("pair_style", "pair_style sph3d 0.03 ddiff {v}"),
+    ("pair_style", "pair_style sph3d 0.03 cavitation {v}"), ("pair_style", "pair_style sph3d 0.03 densitybound {v} 0.3"),
+    ("coeffs", "pair_coeff 1 1 fluid {v} 10 7 1e-6\npair_coeff 2 2 wall 1000 10 7"),
+    ("coeffs", "pair_coeff 1 1 fluid 1000 {v} 7 1e-6\npair_coeff 2 2 wall 1000 10 7"),
+    ("coeffs", "pair_coeff 1 1 fluid 1000 10 {v} 1e-6\npair_coeff 2 2 wall 1000 10 7"),
+    ("coeffs", "pair_coeff 1 1 fluid 1000 10 7 {v}\npair_coeff 2 2 wall 1000 10 7"),
+    ("extra", "fix 1 all sph3d/dt cfl {v}"), ("extra", "fix 1 all sph3d/dt max {v}"),
+    ("extra", "fix 1 all sph3d/flowrate x {v}"), ("extra", "fix 1 all sph3d/flowrate x 1 relax {v}"),
+    ("extra", "fix 1 all sph3d/sample {v}"), ("extra", "fix 1 all sph3d/sample 0.1 start {v}"),
+    ("extra", "compute p all sph3d/probe height {v} 0.5\nthermo_style custom step c_p[1]"),
+    ("extra", "compute p all sph3d/probe pressure 0.5 0.5 {v}\nthermo_style custom step c_p[1]"),
+]
+for key, text in NUMERIC:
+    for bad in ("abc", "nan", "inf"):
+        CASES.append((dict(**{key: text.format(v=bad)}), "Expected floating point parameter instead of '%s'" % bad))
 
 
 @pytest.mark.parametrize("change,message", CASES, ids=[c[1][:40] for c in CASES])
 def test_error(tmp_path, change, message):
     deck = BASE.format(**dict(GOOD, **change))
-    p = run_lmp(deck, tmp_path, check=False)
+    p = run_lmp(deck, tmp_path, check=False, timeout=120)    # no hang: 120 s for a 2-particle deck
     out = p.stdout + p.stderr
     assert p.returncode != 0, out[-2000:]
     assert "ERROR" in out and message in out, out[-2000:]
     assert "Segmentation" not in out and "signal" not in out.lower()
+    if "Expected floating point" in message:    # LAMMPS's check: its last command names style and argument
+        bad = message.split("'")[1]
+        last = next(l for l in out.splitlines() if l.startswith("Last command:"))
+        assert bad in last and any(w in last for w in ("sph3d", "pair_coeff")), last
 
 
 def test_2d_is_refused(tmp_path):
@@ -170,6 +228,8 @@ WARNINGS = [
     (dict(), "pair_style sph3d: no fix sph3d/euler: the densities are not integrated"),
     (dict(extra="group f type 1\nfix 1 f sph3d/euler"),
      "fix sph3d/euler: 1 wall or fictitious particles are not in group f: their densities stay fixed"),
+    (dict(extra="fix 1 all sph3d/euler\nfix 2 all nve"),
+     "fix sph3d/euler: fix 2 (nve) also integrates 1 of its fluid particles: they move twice a step"),
 ]
 
 

@@ -56,7 +56,7 @@ newton {newton}
 boundary p p p
 comm_modify vel yes
 read_data particles.data
-pair_style sph3d {H} summation {summation}
+pair_style sph3d {H} summation {summation} intrusion ignore    # a random cloud: fluid amid fictitious particles
 pair_coeff 1 1 fluid 1000 10 7 1e-3
 pair_coeff 2 2 wall 1000 10 7
 pair_coeff 3 3 fictitious 1000 10 7

@@ -45,7 +45,8 @@ create_box 4 box
         cmds += f"set atom {k} vx {v[0]} vy {v[1]} vz {v[2]} sph/rho {rho}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         cmds += f"mass {t} {m}\n"
-    cmds += f"pair_style sph3d {H} viscosity {form} summation {summation} {extra}\n"
+    # intrusion ignore: a random cloud, fluid particles amid fictitious ones
+    cmds += f"pair_style sph3d {H} viscosity {form} summation {summation} intrusion ignore {extra}\n"
     for t, (kind, rho0, c0, g, nu, m) in TYPES.items():
         extra = f" {nu}" if kind == "fluid" else ""
         cmds += f"pair_coeff {t} {t} {kind} {rho0} {c0} {g}{extra}\n"

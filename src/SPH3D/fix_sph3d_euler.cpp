@@ -23,6 +23,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "modify.h"
 #include "pair_sph3d.h"
 #include "update.h"
 
@@ -67,6 +68,19 @@ void FixSPH3DEuler::init()
   if (outside > 0 && comm->me == 0)
     error->warning(FLERR, "fix sph3d/euler: {} wall or fictitious particles are not in group {}: their densities "
                    "stay fixed (Eq. 13 not integrated)", outside, group->names[igroup]);
+
+  // another integrator moving the same fluid particles moves them twice a step
+  for (int m = 0; m < modify->nfix; m++) {
+    Fix *f = modify->fix[m];
+    if (f == this || !f->time_integrate) continue;
+    bigint mine = 0, both = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit) && pair->is_fluid(atom->type[i])) mine++;
+    MPI_Allreduce(&mine, &both, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (both > 0 && comm->me == 0)
+      error->warning(FLERR, "fix sph3d/euler: fix {} ({}) also integrates {} of its fluid particles: they move "
+                     "twice a step", f->id, f->style, both);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -20,8 +20,8 @@ using namespace SPH3D;
 /* ---------------------------------------------------------------------- */
 
 PairSPH3D::PairSPH3D(LAMMPS *lmp) :
-    Pair(lmp), any_viscosity(0), fix_integrates(0), warned_integrator(0), gvec(nullptr), nmax(0),
-    press(nullptr), inv_rho(nullptr), ddk(nullptr), own_list(0), own_built(-1), sorted_at(-1), npairs(0),
+    Pair(lmp), warned_density(0), any_viscosity(0), fix_integrates(0), warned_integrator(0), gvec(nullptr), nmax(0),
+    press(nullptr), inv_rho(nullptr), ddk(nullptr), own_list(0), own_built(-1), builds_at_init(0), sorted_at(-1), npairs(0),
     entries(0), entries_at(-1)
 {
   gzero[0] = gzero[1] = gzero[2] = 0.0;
@@ -84,6 +84,7 @@ void PairSPH3D::allocate()
                       [summation fast|ordered] [background P] [avisc alpha]
                       [ddiff delta] [ddiff_form molteni|fourtakas]
                       [wall noslip|slip] [walltension no|yes] [cavitation P]
+                      [densitybound W H|none] [intrusion error|ignore]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -133,11 +134,23 @@ void PairSPH3D::settings(int narg, char **arg)
       p.ddiff_form = 1 + choice(key, val, {"molteni", "fourtakas"});    // DD_MOLTENI, DD_FOURTAKAS
     } else if (key == "wall") {
       p.wall_slip = choice(key, val, {"noslip", "slip"});
+    } else if (key == "intrusion") {
+      p.intrusion = choice(key, val, {"ignore", "error"});
     } else if (key == "walltension") {
       p.wall_tension = choice(key, val, {"no", "yes"});
     } else if (key == "cavitation") {
       p.cavitation = utils::numeric(FLERR, val, false, lmp);    // checked in init_style
       p.has_cavitation = 1;
+    } else if (key == "densitybound") {
+      if (iarg + 3 > narg) error->all(FLERR, "pair_style sph3d: keyword 'densitybound' needs two values (W H)");
+      p.dbound_warn = utils::numeric(FLERR, val, false, lmp);
+      const char *hard = arg[iarg + 2];
+      p.dbound_hard = (strcmp(hard, "none") == 0) ? 0.0 : utils::numeric(FLERR, hard, false, lmp);
+      if (!(p.dbound_warn > 0.0))
+        error->all(FLERR, "pair_style sph3d: densitybound W must be > 0, got {}", val);
+      if (strcmp(hard, "none") != 0 && !(p.dbound_hard > p.dbound_warn))
+        error->all(FLERR, "pair_style sph3d: densitybound H must be > W = {} or none, got {}", val, hard);
+      iarg++;
     } else if (key == "background") {
       p.background = utils::numeric(FLERR, val, false, lmp);
       if (!(p.background >= 0.0))
@@ -230,8 +243,8 @@ double PairSPH3D::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   restart: the settings, in the order of the first format (files written
-   before the struct still read), then the per-type coefficients
+   restart: the settings, in the order they were added to the format, then
+   the per-type coefficients
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -246,7 +259,8 @@ std::vector<Field> setting_fields(Params &p)
   auto i = [](int &v) { return Field{&v, sizeof(int), MPI_INT}; };
   return {d(p.h),         d(p.kvisc),     d(p.eta),        i(p.kvisc_user),   i(p.viscosity),
           i(p.ordered),   d(p.background), d(p.avisc),     d(p.ddiff),        i(p.ddiff_form),
-          i(p.wall_slip), i(p.wall_tension), d(p.cavitation), i(p.has_cavitation)};
+          i(p.wall_slip), i(p.wall_tension), d(p.cavitation), i(p.has_cavitation),
+          d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion)};
 }
 std::vector<Field> type_fields(Params &p, int t)
 {

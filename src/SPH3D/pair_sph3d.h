@@ -79,7 +79,12 @@ class PairSPH3D : public Pair {
   std::vector<SPH3D::ForceCoeffs> fcoeff;    // per type pair (i, j): fcoeff[i * (ntypes+1) + j]
   std::vector<double> ddiff_pref;            // per type pair: 2 delta h cbar between fluids, else 0
   std::vector<double> rho_floor;             // per type: the floors of update_density (init_style)
+  std::vector<double> warn_lo, warn_hi, hard_lo, hard_hi;    // per type: densitybound's densities
+  int warned_density;       // the densitybound warning given this run
+  void density_beyond_bound(int i);
   std::vector<char> fluid_type;              // per type: 1 if fluid (for the own list)
+  std::vector<double> intrusion2;            // per type: (0.75 spacing)^2 for fictitious types, else 0
+  void fluid_in_wall(int i, int j);
   int any_viscosity;
   int fix_integrates;       // 1: a fix calls continuity() and update_density() (step 3)
   int warned_integrator;    // the no-integrator warning given this run
@@ -98,6 +103,7 @@ class PairSPH3D : public Pair {
   int own_list;                    // 1: SPH3D's fluid-centred half list (newton on, summation fast)
   bigint own_built;                // neighbor->ncalls at its last build
   SPH3D::FluidHalfList half;
+  bigint builds_at_init;           // half.builds when init_style ran (its next build is the run's first)
   SPH3D::SupportPairs support;     // from continuity(), for the force loop of the same step
   std::vector<double> cbuf;        // per-particle pair buffers of the vectorised continuity loop
   bigint sorted_at;                // neighbour build whose lists were last sorted (ordered)

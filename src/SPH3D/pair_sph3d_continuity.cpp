@@ -16,6 +16,7 @@
 #include "force.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "error.h"
 #include "update.h"
 
 #include <algorithm>
@@ -87,12 +88,48 @@ void PairSPH3D::update_density(double dt, int groupbit)
   const int *const mask = atom->mask;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
+  int beyond = 0, hard = -1;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    rho[i] += dt * drho[i];
-    if (rho[i] < rho_floor[type[i]]) rho[i] = rho_floor[type[i]];
+    const int t = type[i];
+    double r = rho[i] + dt * drho[i];
+    if (r < rho_floor[t]) r = rho_floor[t];
+    rho[i] = r;
+    beyond |= (r < warn_lo[t]) | (r > warn_hi[t]);
+    if (((r < hard_lo[t]) | (r > hard_hi[t])) && hard < 0) hard = i;
+  }
+  if (hard >= 0) density_beyond_bound(hard);
+  if (!warned_density) {    // one reduction a step until the warning is given
+    int any = 0;
+    MPI_Allreduce(&beyond, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any) {
+      warned_density = 1;
+      if (comm->me == 0)
+        error->warning(FLERR, "pair_style sph3d: at step {} a fluid density departs from rho0 by more than "
+                       "densitybound W = {:g} (|rho/rho0 - 1| > W): the weakly compressible scheme assumes about "
+                       "M^2 = 1 % (c0 = 10 U_max); raise c0, or see docs/pair_sph3d.md", update->ntimestep,
+                       par.dbound_warn);
+    }
   }
   comm->forward_comm_pair(this);
+}
+
+/* ----------------------------------------------------------------------
+   a fluid density beyond densitybound's hard bound H: stop the run and say
+   which particle, where and when
+------------------------------------------------------------------------- */
+
+void PairSPH3D::density_beyond_bound(int i)
+{
+  const double *const *x = atom->x, *const *v = atom->v;
+  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double r0 = par.rho0[atom->type[i]];
+  error->one(FLERR,
+             "pair_style sph3d: fluid particle {} at step {}, t = {:.8g}: rho = {:.6g}, rho/rho0 - 1 = {:+.4g} "
+             "beyond densitybound H = {:g}, at x = ({:.6g}, {:.6g}, {:.6g}), u = ({:.6g}, {:.6g}, {:.6g}); "
+             "a blow-up, or c0 too low for the flow (docs/pair_sph3d.md)",
+             atom->tag[i], update->ntimestep, t, atom->rho[i], atom->rho[i] / r0 - 1.0, par.dbound_hard, x[i][0],
+             x[i][1], x[i][2], v[i][0], v[i][1], v[i][2]);
 }
 
 /* ----------------------------------------------------------------------

@@ -27,6 +27,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace LAMMPS_NS;
 using namespace SPH3D;
@@ -130,14 +131,42 @@ PairList PairSPH3D::lists()
   if (own_list) {
     if (own_built != neighbor->ncalls) {
       own_built = neighbor->ncalls;
+      // the first build of a run also looks for particles at one position (bad input)
+      const double same2 = half.builds == builds_at_init ? 1.0e-12 * par.h * par.h : 0.0;
       half.build(atom->x, atom->type, atom->nlocal, atom->nlocal + atom->nghost, fluid_type,
-                 KernelM5::support * par.h + neighbor->skin);
+                 KernelM5::support * par.h + neighbor->skin, intrusion2, same2);
+      if (half.same_i >= 0) {
+        const int i = half.same_i, j = half.same_j;
+        error->one(FLERR, "pair_style sph3d: particles {} and {} are at the same position ({:.8g}, {:.8g}, {:.8g}) "
+                   "(closer than 1e-6 h): two particles created at one place", atom->tag[i], atom->tag[j],
+                   atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+      }
+      if (half.intruder >= 0) fluid_in_wall(half.intruder, half.intruder_j);
       const double f = KernelM5::support * par.h / (KernelM5::support * par.h + neighbor->skin);
       support.reserve_for(half.entries(), f * f * f);
     }
     return half.list();
   }
   return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
+/* ----------------------------------------------------------------------
+   a fluid particle inside a wall (within 0.75 spacing of a fictitious
+   particle, found at a build of the own list): stop the run and say which
+------------------------------------------------------------------------- */
+
+void PairSPH3D::fluid_in_wall(int i, int j)
+{
+  const double *const *x = atom->x, *const *v = atom->v;
+  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  error->one(FLERR,
+             "pair_style sph3d: fluid particle {} at step {}, t = {:.8g}, x = ({:.6g}, {:.6g}, {:.6g}), "
+             "u = ({:.6g}, {:.6g}, {:.6g}) is inside a wall: {:.3g} spacings from fictitious particle {} at "
+             "({:.6g}, {:.6g}, {:.6g}); a particle through a wall (docs/pair_sph3d.md, intrusion)",
+             atom->tag[i], update->ntimestep, t, x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
+             std::sqrt((x[i][0] - x[j][0]) * (x[i][0] - x[j][0]) + (x[i][1] - x[j][1]) * (x[i][1] - x[j][1]) +
+                       (x[i][2] - x[j][2]) * (x[i][2] - x[j][2])) / std::sqrt(intrusion2[atom->type[j]]) * 0.75,
+             atom->tag[j], x[j][0], x[j][1], x[j][2]);
 }
 
 /* ----------------------------------------------------------------------

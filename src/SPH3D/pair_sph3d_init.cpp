@@ -50,6 +50,9 @@ void PairSPH3D::init_style()
     nfluid += fluid_type[i];
   }
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
+  intrusion2.assign(ntypes + 1, 0.0);
+  for (int i = 1; i <= ntypes; i++)
+    if (par.intrusion && par.kind[i] == FICTITIOUS) intrusion2[i] = std::pow(0.75 * par.spacing(i, atom->mass[i]), 2);
   check_spacing();
   set_density_floors();
 
@@ -71,6 +74,7 @@ void PairSPH3D::init_style()
   warned_integrator = 0;
   own_list = !par.ordered && force->newton_pair && !foreign_exclusions();
   own_built = -1;
+  builds_at_init = half.builds;
   support.step = support.build = -1;
   if (!own_list) ensure_boundary_exclusions();
   fill_unset_density();
@@ -123,13 +127,27 @@ void PairSPH3D::check_spacing()
 /* ----------------------------------------------------------------------
    the density floors of update_density: rho0 on boundary types (unless
    walltension yes); on fluid types with cavitation P the density at which
-   Eq. (2) gives p = P
+   Eq. (2) gives p = P. And the bounds of densitybound on fluid types.
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::set_density_floors()
 {
-  rho_floor.assign(atom->ntypes + 1, -HUGE_VAL);
+  const int n1 = atom->ntypes + 1;
+  rho_floor.assign(n1, -HUGE_VAL);
+  warn_lo.assign(n1, -HUGE_VAL);
+  hard_lo.assign(n1, -HUGE_VAL);
+  warn_hi.assign(n1, HUGE_VAL);
+  hard_hi.assign(n1, HUGE_VAL);
+  warned_density = 0;
   for (int i = 1; i <= atom->ntypes; i++) {
+    if (is_fluid(i)) {    // densitybound W H
+      warn_lo[i] = par.rho0[i] * (1.0 - par.dbound_warn);
+      warn_hi[i] = par.rho0[i] * (1.0 + par.dbound_warn);
+      if (par.dbound_hard > 0.0) {
+        hard_lo[i] = par.rho0[i] * (1.0 - par.dbound_hard);
+        hard_hi[i] = par.rho0[i] * (1.0 + par.dbound_hard);
+      }
+    }
     if (!is_fluid(i)) {
       if (!par.wall_tension) rho_floor[i] = par.rho0[i];
     } else if (par.has_cavitation) {

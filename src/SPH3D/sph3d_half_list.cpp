@@ -69,7 +69,8 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
 }
 
 void FluidHalfList::build(const double *const *x, const int *type, int nlocal, int nall,
-                          const std::vector<char> &fluid, double rl)
+                          const std::vector<char> &fluid, double rl, const std::vector<double> &near2,
+                          double same2)
 {
   const auto t0 = std::chrono::steady_clock::now();
   builds++;
@@ -79,6 +80,7 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   firstneigh.assign(nlocal, nullptr);
   ilist.clear();
   nentries = 0;
+  intruder = intruder_j = same_i = same_j = -1;
   if (nall == 0) return;
 
   double lo[3] = {x[0][0], x[0][1], x[0][2]}, hi[3] = {x[0][0], x[0][1], x[0][2]};
@@ -153,7 +155,42 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   }
   nentries = scan_cells<1>(x, type, nlocal, n, rows, rl2, fluid);
   for (const int i : ilist) firstneigh[i] = jlist.data() + first[i];
+  find_intruder(x, type, near2, same2);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/* ----------------------------------------------------------------------
+   the first owned fluid particle within sqrt(near2) of a particle of the
+   types that have one (fictitious: 0.75 of their spacing; a fluid particle
+   in front of a wall is at least 1.5 spacings from them), over the list just
+   built: its boundary entries are every boundary particle within reach.
+------------------------------------------------------------------------- */
+
+void FluidHalfList::find_intruder(const double *const *x, const int *type, const std::vector<double> &near2,
+                                  double same2)
+{
+  bool any = same2 > 0.0;
+  for (const double v : near2) any |= v > 0.0;
+  if (!any) return;
+  for (const int i : ilist) {
+    const int *const js = jlist.data() + first[i];
+    for (int k = 0; k < numneigh[i]; k++) {
+      const int j = js[k];
+      const double lim = near2[type[j]];
+      if (lim <= 0.0 && same2 <= 0.0) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < same2 && same_i < 0) {
+        same_i = i;
+        same_j = j;
+      }
+      if (d2 < lim && intruder < 0) {
+        intruder = i;
+        intruder_j = j;
+      }
+      if (intruder >= 0 && (same_i >= 0 || same2 <= 0.0)) return;
+    }
+  }
 }
 
 double FluidHalfList::memory_usage() const

@@ -32,7 +32,13 @@ class FluidHalfList {
   /* build over the owned (0..nlocal-1) and ghost (..nall-1) particles;
      fluid[t] != 0 for the fluid types; pairs within rl = 2.5h + skin */
   void build(const double *const *x, const int *type, int nlocal, int nall, const std::vector<char> &fluid,
-             double rl);
+             double rl, const std::vector<double> &near2, double same2 = 0.0);
+  // after a build: an owned fluid particle closer to a particle j of type t
+  // than sqrt(near2[t]) (a fluid particle inside a wall's fictitious layers),
+  // and that j; -1 if none
+  int intruder = -1, intruder_j = -1;
+  // with same2 > 0: a listed pair closer than sqrt(same2) (two particles at one position); -1 if none
+  int same_i = -1, same_j = -1;
   PairList list() const
   {
     return {(int) ilist.size(), ilist.data(), numneigh.data(), firstneigh.data()};
@@ -52,6 +58,7 @@ class FluidHalfList {
   template <int WRITE>
   size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,
                     double rl2, const std::vector<char> &fluid);
+  void find_intruder(const double *const *x, const int *type, const std::vector<double> &near2, double same2);
 };
 
 /* the pairs of a half list within the support, with W'(r)/r of each, written
