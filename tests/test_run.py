@@ -56,6 +56,6 @@ def test_failed_deck(tmp_path):
 
 def test_timeout_kills(tmp_path):
     t0 = time.time()
-    with pytest.raises(RuntimeError, match="ran past"):
+    with pytest.raises(TimeoutError, match="ran past"):
         run_deck(DECK, tmp_path, {"n1": 100000000}, progress=False, timeout=5)
     assert time.time() - t0 < 60      # killed at 5 s, not run to its end (hours)

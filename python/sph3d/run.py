@@ -3,6 +3,7 @@ the package (validations, benchmarks and tests use it)."""
 
 import os
 import re
+import signal
 import subprocess
 import sys
 import threading
@@ -28,6 +29,10 @@ def lmp_env(extra_path=None):
     return e
 
 
+class Killed(Exception):
+    """run_deck's kill_when fired: the run was killed with SIGKILL."""
+
+
 class Run:
     """What run_deck returns: returncode, output (screen text: stdout and
     stderr together), log (path), wall_s, steps (the last thermo step),
@@ -48,14 +53,16 @@ class Run:
 
 
 def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps", progress=True,
-             stream=sys.stderr, timeout=None, check=True, measure=False, echo=None, env=None):
+             stream=sys.stderr, timeout=None, check=True, measure=False, echo=None, env=None, kill_when=None):
     """Run ``deck`` (a path, or the text of a deck, written to workdir/in.deck)
     in ``workdir`` with ``-var`` pairs, on ``nprocs`` ranks. With progress,
     prints the physical time reached, the step, particle-steps per second and
     (given the end time ``tend``) an ETA. ``measure`` records the peak memory
     (/usr/bin/time). With check, a failed run (nonzero exit or an ERROR in
     the log) raises RuntimeError with the end of its output; ``timeout``
-    (seconds) kills the run and raises. Returns a Run."""
+    (seconds) kills the run (SIGKILL to mpirun and every rank) and raises
+    TimeoutError; ``kill_when(step)``, called at each thermo row, kills it the same
+    way when it returns true and raises Killed (a fault, for the tests). Returns a Run."""
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     if isinstance(deck, str) and "\n" in deck:
@@ -73,14 +80,18 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     if measure:
         cmd = ["/usr/bin/time", "-o", str(workdir / "time.txt"), "-f", "%M %e"] + cmd
     t0 = time.time()
+    # a session of its own, so that a timeout kills mpirun and every rank with it (SIGKILL)
     proc = subprocess.Popen(cmd, cwd=workdir, env=env or lmp_env(), stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, bufsize=1)
+                            stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
     killed = []
     timer = None
     if timeout:
         def kill():
             killed.append(True)
-            proc.kill()
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
         timer = threading.Timer(timeout, kill)
         timer.start()
     particles, steps_done, step0, cols, last_print = 0, 0, None, None, 0.0
@@ -107,6 +118,9 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
             except ValueError:
                 continue
             step = int(vals["Step"])
+            if kill_when is not None and not killed and kill_when(step):
+                killed.append("at step %d" % step)
+                os.killpg(proc.pid, signal.SIGKILL)
             step0 = step if step0 is None else step0
             steps_done = max(steps_done, step)
             now = time.time()
@@ -129,8 +143,10 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     if measure and (workdir / "time.txt").is_file():
         w = (workdir / "time.txt").read_text().split()
         run.maxrss_kib = int(w[-2]) if len(w) >= 2 and w[-2].isdigit() else None
+    if killed and killed[0] is not True:
+        raise Killed("lmp killed %s in %s" % (killed[0], workdir))
     if killed:
-        raise RuntimeError("lmp ran past its %g s in %s:\n%s" % (timeout, workdir, output[-3000:]))
+        raise TimeoutError("lmp ran past its %g s in %s:\n%s" % (timeout, workdir, output[-3000:]))
     if check and (rc != 0 or "ERROR" in output):
         raise RuntimeError("lmp failed (rc=%d) in %s:\n%s" % (rc, workdir, output[-4000:]))
     return run
