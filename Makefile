@@ -4,6 +4,7 @@
 #   make test    build, then run the test suite
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
+#   make stress  the stability map (bench/stability.py), into docs/stability
 #   make hill-reference  the periodic hill's OpenFOAM reference (installs openfoam; about 13 min)
 #   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
 #                (about 55 min here, half of it the paper's full case); make bench PARTS="peer scaling"
@@ -18,7 +19,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo validate bench bench-history clean install hill-reference
+.PHONY: all setup build test demo validate bench bench-history clean install hill-reference stress
 
 all: build
 
@@ -59,6 +60,11 @@ validate: build
 
 hill-reference:
 	$(PY) tools/hill_reference.py --meshes 252x128 378x192
+
+# the stability map: five cases, one knob at a time away from the defaults (about 35 min here),
+# into docs/stability/map.json and map.png (docs/stability/README.md reads them)
+stress: build
+	$(PY) -W ignore bench/stability.py --set full --np $(NP)
 
 PARTS ?= all
 bench: build

@@ -21,8 +21,8 @@ def text(log):
 
 def thermo_tables(log):
     """Every thermo table of the log, in run order: [(columns, rows)], rows a
-    2-D float array (a table ends at 'Loop time', a warning or any line that
-    is not a row of numbers of the header's width)."""
+    2-D float array (a table ends at 'Loop time' or any line that is not a row
+    of numbers of the header's width; WARNING lines inside it are skipped)."""
     lines = text(log).splitlines()
     tables = []
     k = 0
@@ -32,6 +32,9 @@ def thermo_tables(log):
             cols, rows = words, []
             k += 1
             while k < len(lines):
+                if lines[k].startswith("WARNING"):
+                    k += 1
+                    continue
                 w = lines[k].split()
                 if len(w) != len(cols):
                     break

@@ -34,14 +34,15 @@ def form_variables(form):
     return {"visc": form}
 
 
-def poiseuille_steady(workdir, N, form, NU, nprocs=1, tend=None):
+def poiseuille_steady(workdir, N, form, NU, nprocs=1, tend=None, variables=None):
     """Flow-rate-driven channel at H/dr = N: errors of the last profile. With the
     bulk velocity held from the start, the slowest mode of the approach to the
     parabola decays in about H^2/(80 nu): 0.1 H^2/nu leaves e^-8 of it."""
     tend = tend or 0.1 * H * H / NU
     wd = Path(workdir) / ("steady_%s_N%d" % (form, N))
     res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=tend,
-                   variables={"N": N, **form_variables(form), "tend": tend, "dumpdt": tend / 10, "nu": NU})
+                   variables={"N": N, **form_variables(form), "tend": tend, "dumpdt": tend / 10, "nu": NU,
+                              **(variables or {})})
     u = analysis.universe(wd / "poiseuille.dump")
     z, v = analysis.particle_heights(u, frame=-1)
     exact = reference.poiseuille_steady(z, H, reference.poiseuille_force(UB, H, NU), NU)

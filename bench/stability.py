@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""SPH3D stability map (make stress): runs one knob at a time away from the
+defaults, over five cases, and records for each cell whether it finished, when
+it failed and how, the largest |rho/rho0 - 1| of the fluid, fluid particles
+behind a wall, the largest speed against c0 and the kinetic energy.
+
+    /usr/bin/python3 bench/stability.py [--set full|quick] [--np 2] [--out docs/stability]
+
+Cases (bench/in.stability unless said): the tank at rest (20 s), the column
+collapse (1 s), a hard impact (a 0.1 m block onto the floor at 5 m/s, 0.2 s),
+the MARIN dam break at 4 cm (6 s, examples/dambreak) and the coarse channel at
+Re = 200 (H/dr = 12, examples/poiseuille). Knobs: the CFL and force
+coefficients of Eq. (10), c0/U_max, h/dr, an initial random jitter of the
+fluid, the stabilisation (none, artificial viscosity, the two density
+diffusions). Cells run side by side, one rank each. Writes map.json, map.png.
+"""
+
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT / "python"))
+
+from sph3d import lammps_log, provenance  # noqa: E402
+from sph3d.cases import dambreak, poiseuille  # noqa: E402
+from sph3d.run import EXAMPLES, run_deck  # noqa: E402
+
+DECK = HERE / "in.stability"
+DEFAULTS = {"cfl": 0.4, "fcoef": 0.25, "c0fac": 10, "hfac": 1.2, "jitter": 0.0, "stab": "fourtakas"}
+SWEEPS = {"cfl": [0.2, 0.6, 0.8, 1.0], "fcoef": [0.5], "c0fac": [5, 20], "hfac": [1.0, 1.5, 2.0],
+          "jitter": [0.05, 0.1, 0.2], "stab": ["none", "avisc", "molteni"]}
+# what each case runs: its resolution and end time, and the knobs it sweeps
+SETS = {
+    "full": {
+        "rest": {"dr": 0.025, "tend": 20.0, "knobs": ["cfl", "c0fac", "jitter", "stab"]},
+        "collapse": {"dr": 0.01, "tend": 1.0, "knobs": list(SWEEPS)},
+        "impact": {"dr": 0.01, "tend": 0.2, "knobs": list(SWEEPS)},
+        "dambreak": {"dr": 0.04, "tend": 6.0, "knobs": ["cfl"], "values": {"cfl": [0.8, 1.0]}},
+        "channel": {"N": 12, "knobs": ["cfl", "hfac"], "values": {"cfl": [0.8, 1.0], "hfac": [1.5]}},
+    },
+    # the test suite's subset (tests/test_stability.py): seconds, not minutes
+    "quick": {
+        "rest": {"dr": 0.05, "tend": 1.0, "knobs": ["cfl"], "values": {"cfl": [1.0]}},
+        "impact": {"dr": 0.025, "tend": 0.05, "knobs": ["cfl"], "values": {"cfl": [1.0]}},
+    },
+}
+
+
+def cells(setname):
+    out = []
+    for case, c in SETS[setname].items():
+        out.append((case, "default", {}))
+        for k in c["knobs"]:
+            for v in c.get("values", {}).get(k, SWEEPS[k]):
+                out.append((case, "%s=%s" % (k, v), {k: v}))
+    return out
+
+
+def run_box_case(case, cfg, knobs, wd):
+    v = dict(DEFAULTS, **knobs)
+    v.update({"case": case, "dr": cfg["dr"], "tend": cfg["tend"], "thermodt": cfg["tend"] / 200})
+    stamp = wd / "stamp.json"
+    if stamp.is_file() and json.loads(stamp.read_text()) == v and (wd / "log.lammps").is_file():
+        # this cell ran before with the same knobs: read its log again (make stress resumes so)
+        text = (wd / "log.lammps").read_text()
+        ok = "Total wall time" in text and "ERROR" not in text
+        rec = {"returncode": 0 if ok else 1, "wall_s": json.loads((wd / "wall.json").read_text())}
+    else:
+        r = run_deck(DECK, wd, v, progress=False, check=False)
+        text = r.output
+        rec = {"returncode": r.returncode, "wall_s": r.wall_s}
+        (wd / "wall.json").write_text(json.dumps(r.wall_s))
+        stamp.write_text(json.dumps(v))
+    try:
+        cols, rows = lammps_log.thermo(text)
+    except ValueError:
+        cols, rows = None, np.zeros((0, 8))
+    if len(rows):
+        col = lambda n: rows[:, cols.index(n)]  # noqa: E731
+        t, ke = col("Time"), col("v_ke")
+        rec.update({"t_end": float(t[-1]), "max_drho": float(np.nanmax(col("c_drmax"))),
+                    "max_v_over_c0": float(np.nanmax(col("c_vmax"))), "behind_max": int(np.nanmax(col("v_behind"))),
+                    "fluid_lost": int(col("v_nfluid")[0] - col("v_nfluid")[-1]),
+                    "ke_max": float(np.nanmax(ke)), "ke_end": float(ke[-1]), "steps": int(rows[-1, 0])})
+        q = max(1, len(rows) // 4)    # first and last quarters of the samples
+        rec["drho_first_quarter"] = float(np.max(col("c_drmax")[:q]))
+        rec["drho_last_quarter"] = float(np.max(col("c_drmax")[-q:]))
+        rec["ke_first_quarter"] = float(np.max(ke[1:q + 1])) if len(ke) > 1 else float(ke[0])
+        rec["ke_last_quarter"] = float(np.max(ke[-q:]))
+    rec["finished"] = bool(rec["returncode"] == 0 and rec.get("t_end", 0) >= 0.999 * cfg["tend"]
+                           and all(math.isfinite(rec.get(k, 0.0)) for k in ("max_drho", "ke_end")))
+    err = [l for l in text.splitlines() if l.startswith("ERROR")]
+    rec["error"] = err[0][:300] if err else None
+    return rec
+
+
+def run_dambreak(cfg, knobs, wd):
+    v = {"cfl": DEFAULTS["cfl"], "fcoef": DEFAULTS["fcoef"]}
+    v.update(knobs)
+    try:
+        res = dambreak.validate_dambreak("default", wd, nprocs=1, extra=dict(v, dr=cfg["dr"], tend=cfg["tend"]))
+    except RuntimeError as e:
+        msg = [l for l in str(e).splitlines() if l.startswith("ERROR")]
+        return {"finished": False, "error": (msg[0] if msg else str(e)[-300:])[:300]}
+    c = res["checks"]
+    return {"finished": not c["nan"] and c["fluid_count_min"] == c["fluid_count_max"], "wall_s": res["wall_s"],
+            "t_end": res["tend"], "steps": res["steps"], "behind_max": c["inside_walls_max"],
+            "fluid_lost": c["fluid_count_max"] - c["fluid_count_min"],
+            "rms_H2_0_2.5": res["H2"]["rms_0_2.5"], "rms_H4_0_2.5": res["H4"]["rms_0_2.5"], "error": None}
+
+
+def run_channel(cfg, knobs, wd):
+    v = {"cfl": DEFAULTS["cfl"], "hfac": DEFAULTS["hfac"]}
+    v.update(knobs)
+    try:
+        r = poiseuille.poiseuille_steady(wd, cfg["N"], "monaghan", 0.01, variables=v)
+    except RuntimeError as e:
+        msg = [l for l in str(e).splitlines() if l.startswith("ERROR")]
+        return {"finished": False, "error": (msg[0] if msg else str(e)[-300:])[:300]}
+    return {"finished": bool(np.isfinite(r["l2"])), "wall_s": r["wall_s"], "steps": r["steps"], "l2": r["l2"],
+            "force_error": r["force_error"], "steady_change": r["steady_change"], "error": None}
+
+
+def run_cell(setname, case, label, knobs, work):
+    cfg = SETS[setname][case]
+    wd = work / case / label.replace("=", "_")
+    t0 = time.time()
+    if case == "dambreak":
+        rec = run_dambreak(cfg, knobs, wd)
+    elif case == "channel":
+        rec = run_channel(cfg, knobs, wd)
+    else:
+        rec = run_box_case(case, cfg, knobs, wd)
+    rec.update({"case": case, "label": label, "knobs": knobs, "seconds": time.time() - t0})
+    print("stability: %-9s %-14s %s %s" % (case, label, "finished" if rec["finished"] else "FAILED",
+                                           rec.get("error") or ""), file=sys.stderr, flush=True)
+    return rec
+
+
+def plot(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    cases = list(dict.fromkeys(c["case"] for c in res["cells"]))
+    labels = list(dict.fromkeys(c["label"] for c in res["cells"]))
+    fig, ax = plt.subplots(figsize=(1.2 + 0.55 * len(labels), 1.4 + 0.55 * len(cases)))
+    grid = np.full((len(cases), len(labels)), np.nan)
+    for c in res["cells"]:
+        i, j = cases.index(c["case"]), labels.index(c["label"])
+        grid[i, j] = c.get("max_drho", np.nan) if c["finished"] else -1
+        txt = ("%.3f" % c["max_drho"] if "max_drho" in c else "ok") if c["finished"] else "fail\n%.3g s" % c.get(
+            "t_end", float("nan"))
+        ax.text(j, i, txt, ha="center", va="center", fontsize=6)
+    show = np.where(grid < 0, np.nan, grid)
+    ax.imshow(np.ma.masked_invalid(show), cmap="viridis_r", vmin=0, vmax=0.1, aspect="auto")
+    for c in res["cells"]:
+        if not c["finished"]:
+            i, j = cases.index(c["case"]), labels.index(c["label"])
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, color="tomato"))
+    ax.set_xticks(range(len(labels)))
+    ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=7)
+    ax.set_yticks(range(len(cases)))
+    ax.set_yticklabels(cases, fontsize=8)
+    ax.set_title("SPH3D stability map: max |rho/rho0 - 1| of the fluid (red: failed), one knob away from "
+                 "the defaults, %s" % res["machine"]["date"], fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--set", default="full", choices=list(SETS))
+    ap.add_argument("--np", type=int, default=2, help="cells run side by side")
+    ap.add_argument("--out", default=str(ROOT / "docs" / "stability"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "stability"))
+    a = ap.parse_args()
+    out, work = Path(a.out), Path(a.work) / a.set
+    out.mkdir(parents=True, exist_ok=True)
+    todo = cells(a.set)
+    t0 = time.time()
+    with cf.ThreadPoolExecutor(max_workers=a.np) as ex:
+        futs = [ex.submit(run_cell, a.set, case, label, knobs, work) for case, label, knobs in todo]
+        recs = [f.result() for f in futs]
+    res = dict(provenance.header(), set=a.set, defaults=DEFAULTS, cases=SETS[a.set], cells=recs,
+               wall_s=time.time() - t0, examples=str(EXAMPLES))
+    (out / "map.json").write_text(json.dumps(res, indent=1, default=str) + "\n")
+    plot(res, out / "map.png")
+    print("stability: %d cells, %d failed, %.0f s; wrote %s" % (
+        len(recs), sum(not r["finished"] for r in recs), res["wall_s"], out / "map.json"), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
