@@ -35,7 +35,7 @@ from sph3d.run import EXAMPLES, run_deck  # noqa: E402
 
 DECK = HERE / "in.stability"
 DEFAULTS = {"cfl": 0.4, "fcoef": 0.25, "c0fac": 10, "hfac": 1.2, "jitter": 0.0, "stab": "fourtakas"}
-SWEEPS = {"cfl": [0.2, 0.6, 0.8, 1.0], "fcoef": [0.5], "c0fac": [5, 20], "hfac": [1.0, 1.5, 2.0],
+SWEEPS = {"cfl": [0.2, 0.6, 0.8, 1.0, 1.5, 2.0, 3.0], "fcoef": [0.5], "c0fac": [5, 20], "hfac": [1.0, 1.5, 2.0],
           "jitter": [0.05, 0.1, 0.2], "stab": ["none", "avisc", "molteni"]}
 # what each case runs: its resolution and end time, and the knobs it sweeps
 SETS = {
@@ -43,8 +43,9 @@ SETS = {
         "rest": {"dr": 0.025, "tend": 20.0, "knobs": ["cfl", "c0fac", "jitter", "stab"]},
         "collapse": {"dr": 0.01, "tend": 1.0, "knobs": list(SWEEPS)},
         "impact": {"dr": 0.01, "tend": 0.2, "knobs": list(SWEEPS)},
-        "dambreak": {"dr": 0.04, "tend": 6.0, "knobs": ["cfl"], "values": {"cfl": [0.8, 1.0]}},
-        "channel": {"N": 12, "knobs": ["cfl", "hfac"], "values": {"cfl": [0.8, 1.0], "hfac": [1.5]}},
+        "dambreak": {"dr": 0.04, "tend": 6.0, "knobs": ["cfl"], "values": {"cfl": [0.8, 1.0, 1.5]}},
+        # (the CFL range is 0.2-1.0; 1.5-3 find where the scheme stops being stable)
+        "channel": {"N": 12, "knobs": ["cfl", "hfac"], "values": {"cfl": [0.8, 1.0, 1.5, 2.0], "hfac": [1.5]}},
     },
     # the test suite's subset (tests/test_stability.py): seconds, not minutes
     "quick": {
@@ -132,6 +133,13 @@ def run_channel(cfg, knobs, wd):
 def run_cell(setname, case, label, knobs, work):
     cfg = SETS[setname][case]
     wd = work / case / label.replace("=", "_")
+    cached = wd / "cell.json"
+    key = {"case": case, "cfg": {k: v for k, v in cfg.items() if k not in ("knobs", "values")}, "knobs": knobs,
+           "defaults": DEFAULTS}
+    if cached.is_file():    # this cell ran before with the same settings (make stress resumes so)
+        old = json.loads(cached.read_text())
+        if old.get("key") == json.loads(json.dumps(key)):
+            return old["record"]
     t0 = time.time()
     if case == "dambreak":
         rec = run_dambreak(cfg, knobs, wd)
@@ -142,6 +150,8 @@ def run_cell(setname, case, label, knobs, work):
     rec.update({"case": case, "label": label, "knobs": knobs, "seconds": time.time() - t0})
     print("stability: %-9s %-14s %s %s" % (case, label, "finished" if rec["finished"] else "FAILED",
                                            rec.get("error") or ""), file=sys.stderr, flush=True)
+    wd.mkdir(parents=True, exist_ok=True)
+    cached.write_text(json.dumps({"key": key, "record": rec}, default=str))
     return rec
 
 

@@ -85,7 +85,7 @@ def state(d):
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_sigkill_and_resume_is_bitwise(tmp_path, nprocs):
     grid = {"px": 1 if nprocs == 1 else 2, "pz": 1, "ztop": 0.6}
-    ref = run_deck(full_run(), tmp_path / "ref", grid, nprocs=nprocs, progress=False)
+    run_deck(full_run(), tmp_path / "ref", grid, nprocs=nprocs, progress=False)
     # the killed run: SIGKILL to mpirun and every rank once it reports a random step
     kill_at = random.Random().randrange(200, STEPS - 200, 50)
     wd = tmp_path / "killed"
@@ -108,7 +108,7 @@ def test_sigkill_and_resume_is_bitwise(tmp_path, nprocs):
 
 def test_eight_ranks_most_empty_give_the_serial_answer(tmp_path):
     deck = PREAMBLE + SCENE + DYNAMICS + "timestep $(0.4*v_h/v_c0)\nrun 300\n" + FINAL
-    one = run_lmp(deck, tmp_path / "one", vars_={"px": 1, "pz": 1, "ztop": 2.0})
+    run_lmp(deck, tmp_path / "one", vars_={"px": 1, "pz": 1, "ztop": 2.0})
     eight = run_lmp(deck, tmp_path / "eight", np_=8, vars_={"px": 1, "pz": 8, "ztop": 2.0})
     # z slabs of 0.26 m from -0.14 to 2.0: the particles (z < 0.6) lie in the lowest three
     assert "1 by 1 by 8 MPI processor grid" in eight.stdout

@@ -5,7 +5,6 @@ particles every way (to 1e-12 relative: the same code, the same sums)."""
 
 import ctypes
 import subprocess
-import sys
 
 import numpy as np
 

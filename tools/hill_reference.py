@@ -17,7 +17,6 @@ difference between the meshes at the stations (in U_b).
 
 import argparse
 import json
-import math
 import os
 import re
 import shutil

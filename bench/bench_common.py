@@ -1,0 +1,134 @@
+"""The shared pieces of the benchmarks (bench/bench.py): the sizes, running
+lmp (through sph3d.run), the states the windows start from, writing and plotting."""
+
+import json
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT / "python"))
+sys.path.insert(0, str(HERE))
+
+from sph3d import lammps_log, provenance  # noqa: E402
+from sph3d.run import EXAMPLES, lmp_env, run_deck  # noqa: E402
+import lammps_sph_peer as peer  # noqa: E402
+
+DAMBREAK = EXAMPLES / "dambreak" / "in.dambreak"
+H_CHANNEL, UB = 2.0, 1.0
+H2_XY, H4_XY = (0.992, 0.5), (2.638, 0.5)
+
+# what each size runs: "full" is make bench, "quick" the regression guard of make test
+SIZES = {
+    "full": {
+        "resolutions": {"default": 0.04, "paper": 0.55 / 30},
+        "state_t": 0.2,                      # the windows start here: the column is collapsing
+        "window_steps": {"default": 200, "paper": 60},
+        "peer_rounds": 2, "peer_steps": 200,
+        "skins": [0.15, 0.3, 0.5, 0.8],
+        "scaling": "paper", "scaling_steps": 60,
+        "channel_N": [8, 12, 16, 24], "channel_nu": 0.1, "channel_tend": 32.0,
+        "dambreak_dr": [0.08, 0.06, 0.05, 0.04], "dambreak_tend": 6.0,
+        # the peer keeps its particles in the tank only with dt = 0.05 h/c0 (at 0.2 it lost
+        # all of them by 1.6 s, at 0.1 a sixth by 1.5 s at dr = 0.04); 0.04 would take 20 min
+        "peer_dambreak_dr": [0.08, 0.06, 0.05], "peer_dambreak_dtf": 0.05,
+        "papercase": "paper",                # the paper's full case: validate dambreak --size paper
+    },
+    "quick": {
+        "resolutions": {"default": 0.08, "paper": 0.07},
+        "state_t": 0.02,
+        "window_steps": {"default": 20, "paper": 20},
+        "peer_rounds": 1, "peer_steps": 20,
+        "skins": [0.3, 0.5],
+        "scaling": "paper", "scaling_steps": 20,
+        "channel_N": [6, 8, 10], "channel_nu": 0.1, "channel_tend": 0.5,
+        "dambreak_dr": [0.08, 0.07, 0.06], "dambreak_tend": 0.1,
+        "peer_dambreak_dr": [0.08, 0.07, 0.06], "peer_dambreak_dtf": 0.05,
+        "papercase": "quick",
+    },
+}
+
+
+# ---------------------------------------------------------------------------
+# running lmp and reading its log
+
+def header():
+    """The provenance of a result (sph3d.provenance), with the peer's compiler flags."""
+    h = provenance.header()
+    try:
+        h["flags"]["peer"] = (Path(peer.library_path()).parent / "flags").read_text().strip()
+    except Exception:
+        h["flags"]["peer"] = "unknown"
+    return h
+
+
+def run_lmp(deck, wd, variables, nprocs=1, timeout=None):
+    """Runs a deck in wd through the package's runner; returns (log text, peak
+    resident memory in KiB of the largest process, wall seconds)."""
+    r = run_deck(deck, wd, variables, nprocs=nprocs, progress=False, timeout=timeout, measure=True,
+                 env=lmp_env(extra_path=HERE))
+    return Path(r.log).read_text(), r.maxrss_kib, r.wall_s
+
+
+parse_loop = lammps_log.loop    # the last run of a log: loop time, timers, thermo
+
+
+def count_types(data):
+    """Particles per type in a data file."""
+    counts, section = {}, None
+    for line in Path(data).read_text().splitlines():
+        w = line.split()
+        if w and w[0] in ("Atoms", "Velocities", "Masses"):
+            section = w[0]
+            continue
+        if section == "Atoms" and len(w) >= 6:
+            counts[int(w[1])] = counts.get(int(w[1]), 0) + 1
+    return counts
+
+
+def write(out, name, res):
+    out.mkdir(parents=True, exist_ok=True)
+    res = dict(header(), **res)
+    (out / (name + ".json")).write_text(json.dumps(res, indent=1) + "\n")
+    print("bench: wrote %s" % (out / (name + ".json")), file=sys.stderr)
+    return res
+
+
+def plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as p
+    return p
+
+
+def finish(fig, ax, path, ylabel, title, ticks=None, ticklabels=None, tickfont=7, legend=True):
+    """The common end of every plot of the benchmarks: labels, title, legend, PNG."""
+    if ticklabels is not None:
+        ax.set_xticks(ticks if ticks is not None else range(len(ticklabels)))
+        ax.set_xticklabels(ticklabels, fontsize=tickfont)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    if legend:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+# ---------------------------------------------------------------------------
+# states: the dam break at t = state_t, for SPH3D and converted for the peer
+
+def state(cfg, work, res):
+    dr = cfg["resolutions"][res]
+    wd = work / ("state_%s" % res)
+    data = wd / "sph3d.data"
+    pdata = wd / "peer.data"
+    stamp = wd / "stamp.json"
+    want = {"dr": dr, "t": cfg["state_t"]}
+    if not (data.is_file() and pdata.is_file() and stamp.is_file() and json.loads(stamp.read_text()) == want):
+        print("bench: dam-break state at t = %g s, dr = %.5g m" % (cfg["state_t"], dr), file=sys.stderr)
+        run_lmp(HERE / "in.state", wd, {"deck": DAMBREAK, "dr": dr, "tend": cfg["state_t"],
+                                        "state": data.name, "out": "state"}, nprocs=2)
+        peer.convert_data(data, pdata)
+        stamp.write_text(json.dumps(want))
+    counts = count_types(data)
+    return {"dr": dr, "sph3d": data, "peer": pdata, "particles": sum(counts.values()), "fluid": counts.get(1, 0)}
