@@ -7,7 +7,7 @@ behind a wall, the largest speed against c0 and the kinetic energy.
     /usr/bin/python3 bench/stability.py [--set full|quick] [--np 2] [--out docs/stability]
 
 Cases (bench/in.stability unless said): the tank at rest (20 s), the column
-collapse (1 s), a hard impact (a 0.1 m block onto the floor at 5 m/s, 0.2 s),
+collapse (1 s), a hard impact (a 0.1 m block onto the floor at 5 m/s, 0.05 s),
 the MARIN dam break at 4 cm (6 s, examples/dambreak) and the coarse channel at
 Re = 200 (H/dr = 12, examples/poiseuille). Knobs: the CFL and force
 coefficients of Eq. (10), c0/U_max, h/dr, an initial random jitter of the
@@ -42,7 +42,7 @@ SETS = {
     "full": {
         "rest": {"dr": 0.025, "tend": 20.0, "knobs": ["cfl", "c0fac", "jitter", "stab"]},
         "collapse": {"dr": 0.01, "tend": 1.0, "knobs": list(SWEEPS)},
-        "impact": {"dr": 0.01, "tend": 0.2, "knobs": list(SWEEPS)},
+        "impact": {"dr": 0.01, "tend": 0.05, "knobs": list(SWEEPS)},
         "dambreak": {"dr": 0.04, "tend": 6.0, "knobs": ["cfl"], "values": {"cfl": [0.8, 1.0, 1.5]}},
         # (the issue's CFL range is 0.2-1.0; 1.5-3 find where the scheme stops being stable)
         "channel": {"N": 12, "knobs": ["cfl", "hfac"], "values": {"cfl": [0.8, 1.0, 1.5, 2.0], "hfac": [1.5]}},
@@ -53,6 +53,27 @@ SETS = {
         "impact": {"dr": 0.025, "tend": 0.05, "knobs": ["cfl"], "values": {"cfl": [1.0]}},
     },
 }
+
+
+def acoustic_cfl_limit(hfac, nk=25):
+    """The CFL coefficient C = dt c0/h above which the linearised scheme at rest
+    on a simple cubic lattice is unstable: Eqs. (7)-(8) about rho0 give, for a
+    density wave exp(i k.r), omega(k) = c0 |g(k)|, g(k) = sum_b V_b sin(k.r_b)
+    grad w(r_b), and the symplectic Euler of fix sph3d/euler is stable while
+    omega dt < 2: C_max = 2 / (h max_k |g(k)|) over the Brillouin zone."""
+    n = int(math.ceil(2.5 * hfac))
+    g = np.arange(-n, n + 1, dtype=float)
+    R = np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3)    # dr = 1
+    r = np.linalg.norm(R, axis=1)
+    keep = (r > 0) & (r < 2.5 * hfac)
+    R, r = R[keep], r[keep]
+    q = r / hfac
+    dw = (-4 * np.maximum(2.5 - q, 0) ** 3 + 20 * np.maximum(1.5 - q, 0) ** 3 - 40 * np.maximum(0.5 - q, 0) ** 3)
+    gw = (dw / (20 * math.pi * hfac ** 4) / r)[:, None] * R
+    ks = np.linspace(0.0, math.pi, nk)
+    K = np.stack(np.meshgrid(ks, ks, ks, indexing="ij"), -1).reshape(-1, 3)
+    best = max(float(np.linalg.norm(np.sin(K[i:i + 500] @ R.T) @ gw, axis=1).max()) for i in range(0, len(K), 500))
+    return 2.0 / (hfac * best)
 
 
 def cells(setname):
@@ -68,6 +89,7 @@ def cells(setname):
 def run_box_case(case, cfg, knobs, wd):
     v = dict(DEFAULTS, **knobs)
     v.update({"case": case, "dr": cfg["dr"], "tend": cfg["tend"], "thermodt": cfg["tend"] / 200})
+    scene = {"vimp": 5.0, "zfall": 0.05}    # bench/in.stability's defaults (the impact's speed and fall)
     stamp = wd / "stamp.json"
     if stamp.is_file() and json.loads(stamp.read_text()) == v and (wd / "log.lammps").is_file():
         # this cell ran before with the same knobs: read its log again (make stress resumes so)
@@ -91,6 +113,14 @@ def run_box_case(case, cfg, knobs, wd):
                     "max_v_over_c0": float(np.nanmax(col("c_vmax"))), "behind_max": int(np.nanmax(col("v_behind"))),
                     "fluid_lost": int(col("v_nfluid")[0] - col("v_nfluid")[-1]),
                     "ke_max": float(np.nanmax(ke)), "ke_end": float(ke[-1]), "steps": int(rows[-1, 0])})
+        # the step taken against the CFL bound h/c0 (fix sph3d/dt: the force criterion may take over)
+        umax = (math.sqrt(scene["vimp"] ** 2 + 2 * 9.81 * scene["zfall"]) if case == "impact"
+                else math.sqrt(2 * 9.81 * 0.2))    # the water's depth (rest) or column height (collapse), 0.2 m
+        h_over_c0 = v["hfac"] * cfg["dr"] / (v["c0fac"] * umax)
+        dts = col("Dt")[1:] if len(rows) > 1 else col("Dt")
+        rec.update({"dt_min": float(dts.min()), "dt_max": float(dts.max()),
+                    "cfl_effective_min": float(dts.min() / h_over_c0),
+                    "cfl_effective_max": float(dts.max() / h_over_c0)})
         q = max(1, len(rows) // 4)    # first and last quarters of the samples
         rec["drho_first_quarter"] = float(np.max(col("c_drmax")[:q]))
         rec["drho_last_quarter"] = float(np.max(col("c_drmax")[-q:]))
@@ -155,6 +185,24 @@ def run_cell(setname, case, label, knobs, work):
     return rec
 
 
+def table(res, path):
+    """map.md: a row per cell, as measured."""
+    rows = ["| case | cell | finished | t reached (s) | max abs(rho/rho0-1) | behind a wall | lost | max u/c0 | "
+            "KE first/last quarter | dt/(h/c0) min-max | other | error |", "|" + "---|" * 12]
+    for c in res["cells"]:
+        f = lambda k, fmt="%.3g": (fmt % c[k]) if c.get(k) is not None else "-"  # noqa: E731
+        ke = ("%.3g / %.3g" % (c["ke_first_quarter"], c["ke_last_quarter"])) if "ke_first_quarter" in c else "-"
+        other = ", ".join("%s %.3g" % (k, c[k]) for k in ("l2", "force_error", "rms_H2_0_2.5", "rms_H4_0_2.5")
+                          if c.get(k) is not None)
+        err = (c.get("error") or "").replace("|", "/")
+        err = err[err.find("sph3d"):][:110] if "sph3d" in err else err[:110]
+        cfl = ("%.2f-%.2f" % (c["cfl_effective_min"], c["cfl_effective_max"])) if "cfl_effective_min" in c else "-"
+        rows.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            c["case"], c["label"], "yes" if c["finished"] else "**no**", f("t_end"), f("max_drho"),
+            f("behind_max", "%d"), f("fluid_lost", "%d"), f("max_v_over_c0"), ke, cfl, other or "-", err or "-"))
+    Path(path).write_text("\n".join(rows) + "\n")
+
+
 def plot(res, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -166,9 +214,12 @@ def plot(res, path):
     for c in res["cells"]:
         i, j = cases.index(c["case"]), labels.index(c["label"])
         grid[i, j] = c.get("max_drho", np.nan) if c["finished"] else -1
-        txt = ("%.3f" % c["max_drho"] if "max_drho" in c else "ok") if c["finished"] else "fail\n%.3g s" % c.get(
-            "t_end", float("nan"))
-        ax.text(j, i, txt, ha="center", va="center", fontsize=6)
+        if c["finished"]:
+            txt = "%.3f" % c["max_drho"] if "max_drho" in c else "ok"
+        else:
+            txt = "fail\n%.3g s" % c["t_end"] if "t_end" in c else "fail"
+        dark = c["finished"] and c.get("max_drho", 0.0) > 0.06
+        ax.text(j, i, txt, ha="center", va="center", fontsize=6, color="white" if dark else "black")
     show = np.where(grid < 0, np.nan, grid)
     ax.imshow(np.ma.masked_invalid(show), cmap="viridis_r", vmin=0, vmax=0.1, aspect="auto")
     for c in res["cells"]:
@@ -200,10 +251,14 @@ def main():
     with cf.ThreadPoolExecutor(max_workers=a.np) as ex:
         futs = [ex.submit(run_cell, a.set, case, label, knobs, work) for case, label, knobs in todo]
         recs = [f.result() for f in futs]
+    theory = {"acoustic_cfl_limit": {str(hf): acoustic_cfl_limit(hf) for hf in [1.0, 1.2, 1.5, 2.0]},
+              "what": "C_max = 2/(h max_k |g(k)|): the linearised scheme at rest on a cubic lattice, "
+                      "symplectic Euler (bench/stability.py acoustic_cfl_limit)"}
     res = dict(provenance.header(), set=a.set, defaults=DEFAULTS, cases=SETS[a.set], cells=recs,
-               wall_s=time.time() - t0, examples=str(EXAMPLES))
+               wall_s=time.time() - t0, examples=str(EXAMPLES), theory=theory)
     (out / "map.json").write_text(json.dumps(res, indent=1, default=str) + "\n")
     plot(res, out / "map.png")
+    table(res, out / "map.md")
     print("stability: %d cells, %d failed, %.0f s; wrote %s" % (
         len(recs), sum(not r["finished"] for r in recs), res["wall_s"], out / "map.json"), file=sys.stderr)
 

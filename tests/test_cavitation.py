@@ -71,15 +71,16 @@ def test_cavitation_floor(tmp_path):
 
 
 def test_density_bound_stops_the_runaway(tmp_path):
-    """Without the floor and with the default densitybound (W 0.05, H 0.3) the same
+    """Without the floor and with the default densitybound (W 0.1, H 0.3) the same
     fragment first warns (once) and then stops at |rho/rho0 - 1| > 0.3 with an
-    error naming the particle, the step and its density: it fell below 0.8 rho0
-    above, so the hard bound must be met before the run's 200 steps end."""
+    error naming the particle, the step and its density: without any bound it
+    falls to about 0.5 rho0 within the run's 200 steps (the test above), so it
+    crosses 0.9 and 0.7 rho0 on the way."""
     p = run_lmp(DECK.format(extra=""), tmp_path, check=False)
     out = p.stdout + p.stderr
     assert p.returncode != 0, out[-2000:]
     assert out.count("WARNING: pair_style sph3d: at step") == 1, out[-3000:]
-    assert "beyond densitybound W = 0.05" not in out    # (the warning says 'more than densitybound W')
+    assert "departs from rho0 by more than densitybound W = 0.1" in out
     m = re.search(r"ERROR on proc \d+: pair_style sph3d: fluid particle (\d+) at step (\d+), t = \S+: rho = (\S+), "
                   r"rho/rho0 - 1 = (\S+) beyond densitybound H = 0.3", out)
     assert m, out[-3000:]

@@ -84,6 +84,7 @@ class PairSPH3D : public Pair {
   void density_beyond_bound(int i);
   std::vector<char> fluid_type;              // per type: 1 if fluid (for the own list)
   std::vector<double> intrusion2;            // per type: (0.75 spacing)^2 for fictitious types, else 0
+  std::vector<double> no_intrusion;          // per type: 0 (the builds that do not check)
   void fluid_in_wall(int i, int j);
   int any_viscosity;
   int fix_integrates;       // 1: a fix calls continuity() and update_density() (step 3)

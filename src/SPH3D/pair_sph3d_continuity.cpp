@@ -106,8 +106,9 @@ void PairSPH3D::update_density(double dt, int groupbit)
       warned_density = 1;
       if (comm->me == 0)
         error->warning(FLERR, "pair_style sph3d: at step {} a fluid density departs from rho0 by more than "
-                       "densitybound W = {:g} (|rho/rho0 - 1| > W): the weakly compressible scheme assumes about "
-                       "M^2 = 1 % (c0 = 10 U_max); raise c0, or see docs/pair_sph3d.md", update->ntimestep,
+                       "densitybound W = {:g} (|rho/rho0 - 1| > W): with c0 = 10 U_max a flow compresses the water "
+                       "by about 1 %, a splash by up to 10 %; the flow is faster than c0 allows: raise c0 (docs/pair_sph3d.md)",
+                       update->ntimestep,
                        par.dbound_warn);
     }
   }

@@ -131,10 +131,14 @@ PairList PairSPH3D::lists()
   if (own_list) {
     if (own_built != neighbor->ncalls) {
       own_built = neighbor->ncalls;
-      // the first build of a run also looks for particles at one position (bad input)
-      const double same2 = half.builds == builds_at_init ? 1.0e-12 * par.h * par.h : 0.0;
+      // the first build of a run also looks for particles at one position (bad input); the
+      // intrusion check runs at the first build and every tenth (a particle inside a wall stays
+      // there for many builds; checking every build cost 2 % of a dam-break step, docs/design.md)
+      const bool first = half.builds == builds_at_init;
+      const double same2 = first ? 1.0e-12 * par.h * par.h : 0.0;
+      const bool check = first || (half.builds - builds_at_init) % 10 == 0;
       half.build(atom->x, atom->type, atom->nlocal, atom->nlocal + atom->nghost, fluid_type,
-                 KernelM5::support * par.h + neighbor->skin, intrusion2, same2);
+                 KernelM5::support * par.h + neighbor->skin, check ? intrusion2 : no_intrusion, same2);
       if (half.same_i >= 0) {
         const int i = half.same_i, j = half.same_j;
         error->one(FLERR, "pair_style sph3d: particles {} and {} are at the same position ({:.8g}, {:.8g}, {:.8g}) "

@@ -51,6 +51,7 @@ void PairSPH3D::init_style()
   }
   if (nfluid == 0) error->all(FLERR, "pair_style sph3d: no type is declared fluid");
   intrusion2.assign(ntypes + 1, 0.0);
+  no_intrusion.assign(ntypes + 1, 0.0);
   for (int i = 1; i <= ntypes; i++)
     if (par.intrusion && par.kind[i] == FICTITIOUS) intrusion2[i] = std::pow(0.75 * par.spacing(i, atom->mass[i]), 2);
   check_spacing();

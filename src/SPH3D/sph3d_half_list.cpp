@@ -28,9 +28,10 @@ using namespace SPH3D;
    passes. WRITE = 0 only counts. Returns the entries.
 ------------------------------------------------------------------------- */
 
-template <int WRITE>
+template <int WRITE, int CHECK>
 size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nlocal, const int *n,
-                                 const std::vector<int> &rows, double rl2, const std::vector<char> &fluid)
+                                 const std::vector<int> &rows, double rl2, const std::vector<char> &fluid,
+                                 const std::vector<double> &near2)
 {
   size_t end = 0;
   int sink = 0;
@@ -42,6 +43,7 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
       first[i] = (int) end;
     }
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    bool inwall = false;    // closer to a particle than its type's intrusion distance (bin_x[4 k + 3])
     const int c = bin_of[i];
     const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
     for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
@@ -53,17 +55,33 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
       if (WRITE && end + (k1 - k0) > jlist.size()) grow(jlist, end + (k1 - k0));
       int *const out = WRITE ? jlist.data() : &sink;
       for (int k = k0; k < k1; k++) {
-        const double dx = xi - bin_x[3 * k], dy = yi - bin_x[3 * k + 1], dz = zi - bin_x[3 * k + 2];
+        const double *const b = &bin_x[4 * k];
+        const double dx = xi - b[0], dy = yi - b[1], dz = zi - b[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
         const int j = bin_atom[k];
         // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
         const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
         const bool fluid_ok = (j < nlocal) ? (j > i) : above;
-        const bool keep = (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        const bool keep = (d2 <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        if (WRITE && CHECK) inwall |= d2 < b[3];
         out[WRITE ? end : 0] = j;
         end += keep;
       }
     }
-    if (WRITE) numneigh[i] = (int) end - first[i];
+    if (WRITE) {
+      numneigh[i] = (int) end - first[i];
+      if (CHECK && inwall && intruder < 0) {    // rare: which particle (the list holds every boundary particle near i)
+        for (size_t e = first[i]; e < end; e++) {
+          const int j = jlist[e];
+          const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+          if (!fluid[type[j]] && dx * dx + dy * dy + dz * dz < near2[type[j]]) {
+            intruder = i;
+            intruder_j = j;
+            break;
+          }
+        }
+      }
+    }
   }
   return end;
 }
@@ -115,14 +133,15 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   for (int c = 0; c < ncell; c++) bin_start[c + 1] += bin_start[c];
   bin_count.assign(bin_start.begin(), bin_start.end() - 1);    // fill cursors
   bin_atom.resize(nall);
-  bin_x.resize(3 * (size_t) nall);
+  bin_x.resize(4 * (size_t) nall);    // x, y, z and the intrusion distance^2 of the particle's type
   bin_fluid.resize(nall);
   for (int i = 0; i < nall; i++) {
     const int k = bin_count[bin_of[i]]++;
     bin_atom[k] = i;
-    bin_x[3 * k] = x[i][0];
-    bin_x[3 * k + 1] = x[i][1];
-    bin_x[3 * k + 2] = x[i][2];
+    bin_x[4 * k] = x[i][0];
+    bin_x[4 * k + 1] = x[i][1];
+    bin_x[4 * k + 2] = x[i][2];
+    bin_x[4 * k + 3] = near2[type[i]];
     bin_fluid[k] = fluid[type[i]];
   }
 
@@ -149,46 +168,36 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   // list is allocated once at its size (growing it step by step touched
   // several times its size: the peak memory, docs/benchmarks/README.md)
   if (jlist.empty()) {
-    const size_t count = scan_cells<0>(x, type, nlocal, n, rows, rl2, fluid);
+    const size_t count = scan_cells<0, 0>(x, type, nlocal, n, rows, rl2, fluid, near2);
     jlist.reserve(count + count / 8 + 1024);
     jlist.resize(jlist.capacity());
   }
-  nentries = scan_cells<1>(x, type, nlocal, n, rows, rl2, fluid);
+  bool check = false;
+  for (const double v : near2) check |= v > 0.0;
+  nentries = check ? scan_cells<1, 1>(x, type, nlocal, n, rows, rl2, fluid, near2)
+                   : scan_cells<1, 0>(x, type, nlocal, n, rows, rl2, fluid, near2);
   for (const int i : ilist) firstneigh[i] = jlist.data() + first[i];
-  find_intruder(x, type, near2, same2);
+  if (same2 > 0.0) find_coincident(x, same2);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /* ----------------------------------------------------------------------
-   the first owned fluid particle within sqrt(near2) of a particle of the
-   types that have one (fictitious: 0.75 of their spacing; a fluid particle
-   in front of a wall is at least 1.5 spacings from them), over the list just
-   built: its boundary entries are every boundary particle within reach.
+   a listed pair closer than sqrt(same2): two particles created at one place
+   (bad input; the first build of a run only)
 ------------------------------------------------------------------------- */
 
-void FluidHalfList::find_intruder(const double *const *x, const int *type, const std::vector<double> &near2,
-                                  double same2)
+void FluidHalfList::find_coincident(const double *const *x, double same2)
 {
-  bool any = same2 > 0.0;
-  for (const double v : near2) any |= v > 0.0;
-  if (!any) return;
   for (const int i : ilist) {
     const int *const js = jlist.data() + first[i];
     for (int k = 0; k < numneigh[i]; k++) {
       const int j = js[k];
-      const double lim = near2[type[j]];
-      if (lim <= 0.0 && same2 <= 0.0) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 < same2 && same_i < 0) {
+      if (dx * dx + dy * dy + dz * dz < same2) {
         same_i = i;
         same_j = j;
+        return;
       }
-      if (d2 < lim && intruder < 0) {
-        intruder = i;
-        intruder_j = j;
-      }
-      if (intruder >= 0 && (same_i >= 0 || same2 <= 0.0)) return;
     }
   }
 }

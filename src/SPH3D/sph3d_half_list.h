@@ -35,7 +35,7 @@ class FluidHalfList {
              double rl, const std::vector<double> &near2, double same2 = 0.0);
   // after a build: an owned fluid particle closer to a particle j of type t
   // than sqrt(near2[t]) (a fluid particle inside a wall's fictitious layers),
-  // and that j; -1 if none
+  // and that j; -1 if none (checked within the build's own scan: no pass more)
   int intruder = -1, intruder_j = -1;
   // with same2 > 0: a listed pair closer than sqrt(same2) (two particles at one position); -1 if none
   int same_i = -1, same_j = -1;
@@ -55,10 +55,10 @@ class FluidHalfList {
   std::vector<double> bin_x;
   std::vector<char> bin_fluid;
   size_t nentries = 0;
-  template <int WRITE>
+  template <int WRITE, int CHECK>
   size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,
-                    double rl2, const std::vector<char> &fluid);
-  void find_intruder(const double *const *x, const int *type, const std::vector<double> &near2, double same2);
+                    double rl2, const std::vector<char> &fluid, const std::vector<double> &near2);
+  void find_coincident(const double *const *x, double same2);
 };
 
 /* the pairs of a half list within the support, with W'(r)/r of each, written

@@ -31,8 +31,9 @@ struct Params {
   double cavitation = 0.0;        // with has_cavitation: fluid held where Eq. (2) gives p >= cavitation
   int has_cavitation = 0;
   // densitybound W H: |rho/rho0 - 1| of a fluid particle beyond W warns once, beyond H
-  // stops the run (H <= 0: no hard bound); Mach 0.1 gives |rho/rho0 - 1| ~ M^2 = 1 %
-  double dbound_warn = 0.05, dbound_hard = 0.3;
+  // stops the run (H <= 0: no hard bound). c0 = 10 U_max: steady flow ~ M^2 = 1 %, a
+  // splash's water hammer up to U/c0 = 10 % (docs/stability)
+  double dbound_warn = 0.1, dbound_hard = 0.3;
   // intrusion error|ignore: a fluid particle within 0.75 spacing of a fictitious one
   // (inside a wall) stops the run, checked at each build of the own list
   int intrusion = 1;
