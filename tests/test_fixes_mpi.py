@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, run_lmp
-from test_flowrate import thermo
+from sph3d import lammps_log
 
 
 def collapse_adaptive(steps):
@@ -26,8 +26,8 @@ def test_dt_and_sample_ranks(tmp_path, np_):
     (tmp_path / "many").mkdir()
     run_lmp(collapse_adaptive(200), tmp_path / "one", vars_={"dr": 0.02})
     run_lmp(collapse_adaptive(200), tmp_path / "many", np_=np_, vars_={"dr": 0.02})
-    a = thermo((tmp_path / "one" / "log.lammps").read_text())
-    b = thermo((tmp_path / "many" / "log.lammps").read_text())
+    a = lammps_log.thermo(tmp_path / "one" / "log.lammps")[1]
+    b = lammps_log.thermo(tmp_path / "many" / "log.lammps")[1]
     assert a.shape == b.shape and np.array_equal(a[:, 0], b[:, 0])
     assert np.max(np.abs(a - b) / np.maximum(np.abs(a), 1e-300)) < 1e-10
 
@@ -38,7 +38,7 @@ def test_flowrate_ranks(tmp_path):
     v = dict(H=1, nu=1, ub=2.0 / 3.0, tend=0.25, N=12, visc="morris", drive="flowrate")
     run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path / "one", vars_=v)
     run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path / "two", np_=2, vars_=v)
-    a = thermo((tmp_path / "one" / "log.lammps").read_text())[-1]
-    b = thermo((tmp_path / "two" / "log.lammps").read_text())[-1]
+    a = lammps_log.thermo(tmp_path / "one" / "log.lammps")[1][-1]
+    b = lammps_log.thermo(tmp_path / "two" / "log.lammps")[1][-1]
     assert a[0] == b[0]
     assert abs(a[3] - b[3]) <= 1e-10 * abs(a[3]) and abs(a[4] - b[4]) <= 1e-10 * abs(a[4])
