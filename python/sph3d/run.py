@@ -134,6 +134,12 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
                 msg += ", %.3g particle-steps/s" % (particles * (step - step0) / max(now - t0, 1e-9))
                 print(msg, file=stream, flush=True)
         rc = proc.wait()
+    except BaseException:    # Ctrl-C or an error here: the run (its own session) must not outlive us
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        raise
     finally:
         if timer:
             timer.cancel()

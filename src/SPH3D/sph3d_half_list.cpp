@@ -13,8 +13,6 @@
 
 #include "sph3d_half_list.h"
 
-#include "sph3d_kernel.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
