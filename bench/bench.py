@@ -57,6 +57,10 @@ def window(code, st, wd, steps, nprocs=1, balance="none", **extra):
         r["list_build_s_per_rank"] = float(a[-1, it] - (a[0, it] if len(a) > 1 else 0.0)) / r["ranks"]
         r["pair_interactions_per_s"] = (r["pairs_in_support"] * r["steps"] / r["loop_s"]
                                         if r["loop_s"] > 0 else None)
+        if "c_pc[5]" in cols:    # DualSPHysics's unit of work (JDsPips): both sides of every pair, per core
+            r["pips_per_step"] = float(np.mean(a[:, cols.index("c_pc[5]")]))
+            r["pips_per_core"] = (r["pips_per_step"] * r["steps"] / r["loop_s"] / r["ranks"]
+                                  if r["loop_s"] > 0 else None)
         r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
     elif rows and cols and "Time" in cols:
         a = np.array(rows)

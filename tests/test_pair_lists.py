@@ -64,7 +64,7 @@ neighbor {SKIN} bin
 {extra_neigh}
 fix 1 all sph3d/euler
 compute pc all pair sph3d
-thermo_style custom step c_pc[1] c_pc[2] c_pc[3]
+thermo_style custom step c_pc[1] c_pc[2] c_pc[3] c_pc[5]
 run 0
 """
 
@@ -72,16 +72,19 @@ run 0
 def counts(tmp_path, np_, **kw):
     run_lmp(deck(**kw), tmp_path, np_=np_)
     log = (tmp_path / "log.lammps").read_text()
-    m = re.search(r"^\s*Step\s+c_pc\[1\]\s+c_pc\[2\]\s+c_pc\[3\]\s*\n\s*0\s+(\S+)\s+(\S+)\s+(\S+)", log, re.M)
+    m = re.search(r"^\s*Step\s+c_pc\[1\]\s+c_pc\[2\]\s+c_pc\[3\]\s+c_pc\[5\]\s*\n\s*0\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)",
+                  log, re.M)
     assert m, log[-2000:]
-    return int(float(m.group(1))), int(float(m.group(2))), int(float(m.group(3)))
+    # pairs within the support, list entries, own-list builds, and DualSPHysics's count (both sides of a pair)
+    return tuple(int(float(m.group(k))) for k in (1, 2, 3, 4))
 
 
 @pytest.mark.parametrize("np_", [1, 3])
 def test_own_list_lists_every_pair_once(tmp_path, np_):
     x, t = make_data(tmp_path / "particles.data")
-    pairs, entries, builds = counts(tmp_path, np_)
+    pairs, entries, builds, pips = counts(tmp_path, np_)
     assert pairs == brute_counts(x, t, 2.5 * H)
+    assert pips == 2 * pairs
     assert entries == brute_counts(x, t, 2.5 * H + SKIN)
     assert builds >= 1    # the own list was used (LAMMPS's lists never count here)
 
@@ -93,8 +96,10 @@ def test_lammps_lists_give_the_same_pairs(tmp_path, np_):
     meets each pair from both sides (and counts it twice)."""
     x, t = make_data(tmp_path / "particles.data")
     expect = brute_counts(x, t, 2.5 * H)
-    pairs_off, _, builds_off = counts(tmp_path, np_, newton="off")
-    pairs_ord, _, builds_ord = counts(tmp_path, np_, summation="ordered")
+    pairs_off, _, builds_off, pips_off = counts(tmp_path, np_, newton="off")
+    pairs_ord, _, builds_ord, pips_ord = counts(tmp_path, np_, summation="ordered")
+    # each pair from both sides, whether it was computed once, twice (newton off across owners) or from each side
+    assert pips_off == pips_ord == 2 * expect
     assert builds_off == 0 and builds_ord == 0
     assert pairs_ord == 2 * expect
     # newton off: a pair with a ghost (a periodic image, or across ranks) is
@@ -106,6 +111,6 @@ def test_user_exclusion_of_fluid_pairs_is_honoured(tmp_path):
     """An exclusion the own list cannot honour (fluid-fluid here) switches the
     style to LAMMPS's lists, which apply it: no fluid-fluid pair is computed."""
     x, t = make_data(tmp_path / "particles.data")
-    pairs, _, builds = counts(tmp_path, 1, extra_neigh="neigh_modify exclude type 1 1")
+    pairs, _, builds, _ = counts(tmp_path, 1, extra_neigh="neigh_modify exclude type 1 1")
     assert builds == 0
     assert pairs == brute_counts(x, t, 2.5 * H, exclude_11=True)

@@ -21,7 +21,7 @@ using namespace SPH3D;
 
 PairSPH3D::PairSPH3D(LAMMPS *lmp) :
     Pair(lmp), warned_density(0), any_viscosity(0), fix_integrates(0), warned_integrator(0), gvec(nullptr), nmax(0),
-    press(nullptr), inv_rho(nullptr), ddk(nullptr), own_list(0), own_built(-1), builds_at_init(0), sorted_at(-1), npairs(0),
+    press(nullptr), inv_rho(nullptr), ddk(nullptr), own_list(0), own_built(-1), builds_at_init(0), sorted_at(-1), npairs(0), npips(0),
     entries(0), entries_at(-1)
 {
   gzero[0] = gzero[1] = gzero[2] = 0.0;
@@ -32,8 +32,9 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   comm_forward = 1;               // rho
   comm_reverse = 1;               // drho
   // compute pair sph3d: pairs within the support in the last force computation,
-  // entries of the pair list, own-list builds, seconds spent building it
-  nextra = 4;
+  // entries of the pair list, own-list builds, seconds spent building it, and the
+  // interactions as DualSPHysics counts them
+  nextra = 5;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 }

@@ -109,6 +109,7 @@ class PairSPH3D : public Pair {
   std::vector<double> cbuf;        // per-particle pair buffers of the vectorised continuity loop
   bigint sorted_at;                // neighbour build whose lists were last sorted (ordered)
   bigint npairs;                   // pairs within the support in the last compute()
+  bigint npips;                    // the same as DualSPHysics counts interactions (both sides of each pair)
   bigint entries, entries_at;      // entries of the pair list, and the neighbour build they count
   SPH3D::PairList lists();
   void sort_neighbors();

@@ -93,7 +93,7 @@ void PairSPH3D::compute(int eflag, int vflag)
   const int av = par.avisc > 0.0;
   const int mode = list_mode();
   if (mode == FULL_ORDERED) sort_neighbors();
-  npairs = 0;
+  npairs = npips = 0;
   (this->*loops[mode][evflag ? 1 : 0][2 * visc + av])(lists());
 
   if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
@@ -106,6 +106,7 @@ void PairSPH3D::compute(int eflag, int vflag)
   pvector[1] = (double) entries;
   pvector[2] = (double) half.builds;
   pvector[3] = half.seconds;
+  pvector[4] = (double) npips;
 }
 
 /* ----------------------------------------------------------------------
@@ -223,7 +224,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
   const PairConstants kc(par.h, par.eta);
   // the (b,a) force goes to b too, but for pairs another rank also has
   constexpr bool third_law = (LIST == HALF_NEWTON_ON || LIST == OWN_SUPPORT);
-  bigint np = 0;
+  bigint np = 0, nghost = 0;    // pairs, and (newton off) those with a ghost
 
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
@@ -256,6 +257,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
       fxi += fx;
       fyi += fy;
       fzi += fz;
+      if (LIST == HALF_NEWTON_OFF) nghost += (j >= nlocal);
       if (third_law || (LIST == HALF_NEWTON_OFF && j < nlocal)) {
         fa[3 * j] -= fx;
         fa[3 * j + 1] -= fy;
@@ -278,4 +280,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
     fa[3 * i + 2] += fzi;
   }
   npairs += np;
+  // DualSPHysics's unit of work: every particle's neighbours within the support (each pair seen from both
+  // sides; the full list sees it so already; with newton off a pair with a ghost is computed by both owners)
+  npips += (LIST == FULL_ORDERED) ? np : (LIST == HALF_NEWTON_OFF) ? 2 * (np - nghost) + nghost : 2 * np;
 }
