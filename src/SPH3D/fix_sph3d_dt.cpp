@@ -71,6 +71,7 @@ int FixSPH3DDt::setmask()
 void FixSPH3DDt::init()
 {
   pair = PairSPH3D::require(lmp, "fix sph3d/dt", groupbit, group->names[igroup]);
+  SPH3D::refuse_fix_move(lmp, "fix sph3d/dt", "changes the time step");
   const SPH3D::Params &p = pair->params();
   h = p.h;
   c0max = numax = 0.0;

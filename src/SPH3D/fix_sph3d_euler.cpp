@@ -40,7 +40,10 @@ FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 3)
     error->all(FLERR, "fix sph3d/euler takes no arguments after the group (fix ID group sph3d/euler), got {}",
                narg - 3);
-  time_integrate = 1;
+  // not LAMMPS's time_integrate flag: this fix moves fluid particles only, and boundary particles of its
+  // group may be moved by fix move or fix rigid (moving walls) without LAMMPS warning of a double
+  // integration; init() warns itself when another integrator moves the group's fluid particles
+  time_integrate = 0;
 }
 
 /* ---------------------------------------------------------------------- */

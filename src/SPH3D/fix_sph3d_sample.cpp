@@ -151,6 +151,7 @@ int FixSPH3DSample::setmask()
 
 void FixSPH3DSample::init()
 {
+  SPH3D::refuse_fix_move(lmp, "fix sph3d/sample", "shortens steps to land on the sampling times");
   dump_index.clear();
   for (const auto &id : dump_ids) {
     const int k = output->find_dump(id.c_str());

@@ -6,6 +6,7 @@
 #ifndef SPH3D_TIMESTEP_H
 #define SPH3D_TIMESTEP_H
 
+#include "error.h"
 #include "fix.h"
 #include "force.h"
 #include "integrate.h"
@@ -27,6 +28,16 @@ inline void set_timestep(LAMMPS_NS::LAMMPS *lmp, double dt)
   if (LAMMPS_NS::utils::strmatch(update->integrate_style, "^respa")) update->integrate->reset_dt();
   if (lmp->force->pair) lmp->force->pair->reset_dt();
   for (int i = 0; i < lmp->modify->nfix; i++) lmp->modify->fix[i]->reset_dt();
+}
+
+// fix move (prescribed motion of walls) refuses a time step that changes: an error at init naming both
+// fixes, rather than LAMMPS's own at the first change
+inline void refuse_fix_move(LAMMPS_NS::LAMMPS *lmp, const char *fixstyle, const char *why)
+{
+  for (int i = 0; i < lmp->modify->nfix; i++)
+    if (LAMMPS_NS::utils::strmatch(lmp->modify->fix[i]->style, "^move"))
+      lmp->error->all(FLERR, "{} {}, which fix move {} does not allow in this LAMMPS: with moving walls use a fixed "
+                      "timestep (docs/fix_sph3d_euler.md, moving walls)", fixstyle, why, lmp->modify->fix[i]->id);
 }
 
 // physical time at the current step
