@@ -1,5 +1,5 @@
 """Every error message the styles can print is reached by a test: each
-error->all/one message of src/SPH3D must share a run of 25 characters of its
+error->all/one message of src/SPH3D (sources and headers) must share a run of 25 characters of its
 literal text with the tests (test_errors.py and the others check the message
 in a real lmp run). Exempt, with the reason: the two checks of sph3d_attach
 that refuse a library built against another LAMMPS (they need a second LAMMPS
@@ -14,7 +14,7 @@ EXEMPT = ("SPH3D was built against LAMMPS", "SPH3D was built with integer sizes"
 
 def messages():
     out = []
-    for f in sorted((ROOT / "src" / "SPH3D").glob("*.cpp")):
+    for f in sorted(list((ROOT / "src" / "SPH3D").glob("*.cpp")) + list((ROOT / "src" / "SPH3D").glob("*.h"))):
         for m in re.finditer(r'error->(?:all|one)\(FLERR,\s*((?:"(?:[^"\\]|\\.)*"\s*)+)', f.read_text()):
             out.append((f.name, "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1)))))
     return out
