@@ -230,6 +230,9 @@ WARNINGS = [
      "fix sph3d/euler: 1 wall or fictitious particles are not in group f: their densities stay fixed"),
     (dict(extra="fix 1 all sph3d/euler\nfix 2 all nve"),
      "fix sph3d/euler: fix 2 (nve) also integrates 1 of its fluid particles: they move twice a step"),
+    # a moving-wall group that holds fluid particles too (fix move must move boundary particles only)
+    (dict(extra="fix 1 all sph3d/euler\nfix 2 all move linear 1 0 0 units box"),
+     "fix sph3d/euler: fix 2 (move) also integrates 1 of its fluid particles: they move twice a step"),
 ]
 
 
