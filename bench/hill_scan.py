@@ -26,11 +26,15 @@ from sph3d.cases.hill import plot_hill, validate_hill  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
 RUNS = {
-    "dr 3.5 mm, K 20": {"dr": 0.0035},
-    "dr 2.52 mm, K 20": {"dr": 0.00252},    # 100 spacings over the period (2.5 mm is no divisor of 252 mm)
-    "dr 2 mm, K 20": {"dr": 0.002},
-    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice"},
-    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris"},
+    # without density diffusion (the deck's default until 2026-12-16)
+    "dr 3.5 mm, K 20": {"dr": 0.0035, "ddiff": 0.0},
+    "dr 2.52 mm, K 20": {"dr": 0.00252, "ddiff": 0.0},    # 100 spacings over the period (2.5 mm divides not 252 mm)
+    "dr 2 mm, K 20": {"dr": 0.002, "ddiff": 0.0},
+    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice", "ddiff": 0.0},
+    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris", "ddiff": 0.0},
+    # issue 11: density diffusion (Molteni form: no gravity in the hill), the deck's default since 2026-12-16
+    "dr 3.5 mm, K 20, ddiff 0.1": {"dr": 0.0035, "ddiff": 0.1},
+    "dr 2 mm, K 20, ddiff 0.1": {"dr": 0.002, "ddiff": 0.1},
 }
 
 
