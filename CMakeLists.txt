@@ -52,6 +52,8 @@ target_include_directories(sph3d PRIVATE ${CMAKE_SOURCE_DIR}/src/SPH3D ${LAMMPS_
 # Debian's liblammps is built with these: the integer sizes must agree
 target_compile_definitions(sph3d PRIVATE LAMMPS_SMALLBIG OMPI_SKIP_MPICXX)
 target_compile_options(sph3d PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# the vector paths of the hot loops give the same bits only without fused multiply-adds (sph3d_simd.h)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/SPH3D/sph3d_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(sph3d PRIVATE ${LAMMPS_LIBRARY} MPI::MPI_CXX)
 set_target_properties(sph3d PROPERTIES OUTPUT_NAME sph3d
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -40,6 +40,7 @@ RUNS = {
     # velocity was sensitive to (docs/pair_sph3d.md, walltension)
     "dr 3.5 mm, K 20, ddiff 0.1, wallrho extrapolate": {"dr": 0.0035, "ddiff": 0.1, "pextra": "wallrho extrapolate"},
     "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2},
+    "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05},
 }
 
 

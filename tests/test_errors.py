@@ -34,6 +34,8 @@ CASES = [
     (dict(pair_style="pair_style sph3d 0.03 eta -1"), "pair_style sph3d: eta must be > 0, got -1"),
     (dict(pair_style="pair_style sph3d 0.03 viscosity lucy"), "viscosity must be monaghan or morris, got 'lucy'"),
     (dict(pair_style="pair_style sph3d 0.03 bogus 1"), "pair_style sph3d: unknown keyword 'bogus'"),
+    (dict(pair_style="pair_style sph3d 0.03 simd sse9"),
+     "pair_style sph3d: simd must be auto, portable, avx2 or avx512, got 'sse9'"),
     (dict(pair_style="pair_style sph3d 0.03 summation random"), "summation must be fast or ordered, got 'random'"),
     (dict(pair_style="pair_style sph3d 0.03 background -1"), "background pressure must be >= 0, got -1"),
     (dict(pair_style="pair_style sph3d 0.03 avisc -0.1"), "pair_style sph3d: avisc alpha must be >= 0, got -0.1"),

@@ -4,6 +4,7 @@
    the step order is in pair_sph3d.h and docs/design.md. */
 
 #include "pair_sph3d.h"
+#include "sph3d_simd.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -20,7 +21,7 @@ using namespace SPH3D;
 /* ---------------------------------------------------------------------- */
 
 PairSPH3D::PairSPH3D(LAMMPS *lmp) :
-    Pair(lmp), warned_density(0), any_viscosity(0), fix_integrates(0), warned_integrator(0), gvec(nullptr), nmax(0),
+    Pair(lmp), simd_path(SPH3D::simd_best()), warned_density(0), any_viscosity(0), fix_integrates(0), warned_integrator(0), gvec(nullptr), nmax(0),
     press(nullptr), inv_rho(nullptr), ddk(nullptr), own_list(0), own_built(-1), builds_at_init(0), sorted_at(-1), npairs(0), npips(0),
     entries(0), entries_at(-1)
 {
@@ -34,8 +35,8 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   comm_reverse = 3;               // drho; or the three sums of wallrho extrapolate
   // compute pair sph3d: pairs within the support in the last force computation,
   // entries of the pair list, own-list builds, seconds spent building it, and the
-  // interactions as DualSPHysics counts them
-  nextra = 5;
+  // interactions as DualSPHysics counts them, and the vector path (sph3d_simd.h: 0 portable, 1 avx2, 2 avx512)
+  nextra = 6;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 }
@@ -87,13 +88,14 @@ void PairSPH3D::allocate()
                       [ddiff delta] [ddiff_form molteni|fourtakas]
                       [wall noslip|slip] [walltension no|yes] [cavitation P]
                       [densitybound W H|none] [intrusion error|ignore]
-                      [wallrho continuity|extrapolate]
+                      [wallrho continuity|extrapolate] [simd auto|portable|avx2|avx512]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
 {
   if (narg < 1) error->all(FLERR, "Illegal pair_style sph3d command: expected the smoothing length h");
   Params p;    // every keyword back at its default
+  simd_path = simd_best();
   p.kind = par.kind;
   p.rho0 = par.rho0;
   p.c0 = par.c0;
@@ -160,6 +162,14 @@ void PairSPH3D::settings(int narg, char **arg)
       p.background = utils::numeric(FLERR, val, false, lmp);
       if (!(p.background >= 0.0))
         error->all(FLERR, "pair_style sph3d: background pressure must be >= 0, got {}", val);
+    } else if (key == "simd") {
+      // the vector path of the hot loops (sph3d_simd.h); not in restart files: it is the machine's
+      const int path = simd_parse(val);
+      if (path < 0) error->all(FLERR, "pair_style sph3d: simd must be auto, portable, avx2 or avx512, got '{}'", val);
+      if (path > simd_best())
+        error->all(FLERR, "pair_style sph3d: simd {}: this CPU does not have it (its widest path: {})", val,
+                   simd_name(simd_best()));
+      simd_path = path;
     } else if (key == "eta") {
       p.eta = utils::numeric(FLERR, val, false, lmp);
       if (!(p.eta > 0.0)) error->all(FLERR, "pair_style sph3d: eta must be > 0, got {}", val);

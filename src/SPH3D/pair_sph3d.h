@@ -76,6 +76,8 @@ class PairSPH3D : public Pair {
 
  protected:
   SPH3D::Params par;
+  int said_simd = 0;    // the path written to the log
+  int simd_path;    // the vector path of the hot loops (sph3d_simd.h), from 'simd' (default: the widest)
   std::vector<SPH3D::EOSMonaghan> eos;       // per type, Eq. (2)
   std::vector<SPH3D::ForceCoeffs> fcoeff;    // per type pair (i, j): fcoeff[i * (ntypes+1) + j]
   std::vector<double> ddiff_pref;            // per type pair: 2 delta h cbar between fluids, else 0

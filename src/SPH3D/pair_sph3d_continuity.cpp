@@ -10,6 +10,7 @@
    W'(r)/r (SupportPairs) for the force loop of the same step. */
 
 #include "pair_sph3d.h"
+#include "sph3d_simd.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -228,30 +229,6 @@ void PairSPH3D::density_beyond_bound(int i)
 }
 
 /* ----------------------------------------------------------------------
-   the arithmetic of the own list's loop for the n pairs of one particle a,
-   from buffers (restrict parameters: GCC vectorises the loop only so):
-   W'(r)/r into dwr, the rates of a and of each b into dri, drj
-------------------------------------------------------------------------- */
-
-template <int DD>
-static void continuity_pairs(int n, const double *__restrict dx, const double *__restrict dy,
-                             const double *__restrict dz, const double *__restrict ur, const double *__restrict mj,
-                             const double *__restrict rhoj, const double *__restrict irhoj,
-                             const double *__restrict ddpref, const double *__restrict kj, double *__restrict dwr,
-                             double *__restrict dri, double *__restrict drj, const PairConstants &kc, double mi,
-                             double rhoi, double irhoi, double ki, const double *g)
-{
-  const double gx = g[0], gy = g[1], gz = g[2];
-  for (int k = 0; k < n; k++) {
-    double rsq_reg;
-    const double dwr_k = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc, rsq_reg);
-    dwr[k] = dwr_k;
-    const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kj[k]) * (gx * dx[k] + gy * dy[k] + gz * dz[k]) : 0.0;
-    density_rates<DD>(ur[k], dwr_k, rsq_reg, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], hyd, dri[k], drj[k]);
-  }
-}
-
-/* ----------------------------------------------------------------------
    LIST (ListMode): HALF_NEWTON_OFF, HALF_NEWTON_ON, FULL_ORDERED (each
    particle sums into itself only), OWN_SUPPORT: the own half list, whose
    pairs within the support are written with their W'(r)/r to `support` for
@@ -278,6 +255,8 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
     support.first.resize(L.inum);
     support.num.resize(L.inum);
   }
+  const ContinuityStep step = {xa, va, mass, rho, irho, kk, g, type, drho, &kc};
+  const ContinuityRowFn row_fn = continuity_row(simd_path, DD);
   int *nj = support.j.data();
   double *ndwr = support.dwr.data();
   int pos = 0;
@@ -292,8 +271,9 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
     const int *jlist = L.firstneigh[i];
     const int jnum = L.numneigh[i];
     if (LIST == OWN_SUPPORT) {
-      // pass 1, without branches: the entries within the support, into support.j
-      // (a branch on r < 2.5h mispredicts on a third of the entries)
+      // the entries within the support into support.j, their W'(r)/r, the rates
+      // (sph3d_simd.cpp: pass 1 selects without branches, a branch on r < 2.5h
+      // mispredicting on a third of the entries; pass 2 gathers, computes, scatters)
       support.first[ii] = pos;
       if ((size_t) (pos + jnum) > support.j.size()) {
         grow(support.j, pos + jnum);
@@ -301,39 +281,11 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
         nj = support.j.data();
         ndwr = support.dwr.data();
       }
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj];
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        nj[pos] = j;
-        pos += (dx * dx + dy * dy + dz * dz < kc.cut2);
-      }
-      const int *const sj = nj + support.first[ii];
-      const int n = support.num[ii] = pos - support.first[ii];
-      // pass 2 in three loops, so that the arithmetic vectorises: gather the
-      // pair data, compute (no memory but the buffers), scatter
-      if ((int) cbuf.size() < 11 * n) cbuf.resize(11 * n);
-      double *__restrict const bdx = cbuf.data(), *__restrict const bdy = bdx + n, *__restrict const bdz = bdy + n;
-      double *__restrict const bur = bdz + n, *__restrict const bmj = bur + n, *__restrict const brj = bmj + n;
-      double *__restrict const birj = brj + n, *__restrict const bdd = birj + n, *__restrict const bri = bdd + n;
-      double *__restrict const brj_out = bri + n, *__restrict const bkj = brj_out + n;
-      for (int k = 0; k < n; k++) {
-        const int j = sj[k];
-        bdx[k] = xi - xa[3 * j];
-        bdy[k] = yi - xa[3 * j + 1];
-        bdz[k] = zi - xa[3 * j + 2];
-        bur[k] = (vxi - va[3 * j]) * bdx[k] + (vyi - va[3 * j + 1]) * bdy[k] + (vzi - va[3 * j + 2]) * bdz[k];
-        bmj[k] = mass[type[j]];
-        brj[k] = rho[j];
-        birj[k] = irho[j];
-        bdd[k] = dd_i[type[j]];
-        if (DD == DD_FOURTAKAS) bkj[k] = kk[j];
-      }
-      continuity_pairs<DD>(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, ndwr + support.first[ii], bri, brj_out,
-                           kc, mi, rhoi, iri, ki, g);
-      for (int k = 0; k < n; k++) {
-        drho[sj[k]] += brj_out[k];
-        drhoi += bri[k];
-      }
+      if ((int) cbuf.size() < 11 * jnum) cbuf.resize(11 * jnum);
+      const ContinuityRow row = {jlist, jnum, xi, yi, zi, vxi, vyi, vzi, mi, rhoi, iri, ki, dd_i,
+                                 nj + pos, ndwr + pos, cbuf.data()};
+      const int n = support.num[ii] = row_fn(step, row, drhoi);
+      pos += n;
     } else {
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;

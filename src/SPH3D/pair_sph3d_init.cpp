@@ -3,6 +3,7 @@
    gravity, and which pair list the loops run over. */
 
 #include "pair_sph3d.h"
+#include "sph3d_simd.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -74,6 +75,11 @@ void PairSPH3D::init_style()
   fix_integrates = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
   warned_integrator = 0;
   own_list = !par.ordered && force->newton_pair && !foreign_exclusions();
+  half.simd = simd_path;
+  if (comm->me == 0 && !said_simd)    // once: the vector path (compute pair sph3d [6] gives it too)
+    utils::logmesg(lmp, "pair_style sph3d: the hot loops on the {} path (this CPU's widest: {})\n",
+                   simd_name(simd_path), simd_name(simd_best()));
+  said_simd = 1;
   own_built = -1;
   builds_at_init = half.builds;
   support.step = support.build = -1;

@@ -12,6 +12,7 @@
    neighbour build; docs/benchmarks/README.md has the measured gains. */
 
 #include "sph3d_half_list.h"
+#include "sph3d_simd.h"
 
 #include <algorithm>
 #include <chrono>
@@ -32,8 +33,11 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
                                  const std::vector<double> &near2)
 {
   size_t end = 0;
-  int sink = 0;
   if (WRITE) ilist.clear();
+  // the candidate test of a row of cells, on the vector path of the build (sph3d_simd.h)
+  ScanRow scan = {bin_x.data(), bin_y.data(), bin_z.data(), bin_n2.data(), bin_atom.data(), bin_fluid.data(),
+                  0.0, 0.0, 0.0, rl2, 0, nlocal};
+  const ScanRowFn row = scan_row(simd, CHECK);
   for (int i = 0; i < nlocal; i++) {
     if (!fluid[type[i]]) continue;
     if (WRITE) {
@@ -41,7 +45,11 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
       first[i] = (int) end;
     }
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    bool inwall = false;    // closer to a particle than its type's intrusion distance (bin_x[4 k + 3])
+    bool inwall = false;    // closer to a particle than its type's intrusion distance (bin_n2)
+    scan.xi = xi;
+    scan.yi = yi;
+    scan.zi = zi;
+    scan.i = i;
     const int c = bin_of[i];
     const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
     for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
@@ -50,21 +58,18 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
       const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
       const int crow = (Z * n[1] + Y) * n[0];
       const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
-      if (WRITE && end + (k1 - k0) > jlist.size()) grow(jlist, end + (k1 - k0));
-      int *const out = WRITE ? jlist.data() : &sink;
-      for (int k = k0; k < k1; k++) {
-        const double *const b = &bin_x[4 * k];
-        const double dx = xi - b[0], dy = yi - b[1], dz = zi - b[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const int j = bin_atom[k];
-        // fluid j: owned j > i, or ghost j above i (dz < 0, then dy, then dx)
-        const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
-        const bool fluid_ok = (j < nlocal) ? (j > i) : above;
-        const bool keep = (d2 <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
-        if (WRITE && CHECK) inwall |= d2 < b[3];
-        out[WRITE ? end : 0] = j;
-        end += keep;
+      if (!WRITE) {
+        for (int k = k0; k < k1; k++) {
+          const double dx = xi - bin_x[k], dy = yi - bin_y[k], dz = zi - bin_z[k];
+          const int j = bin_atom[k];
+          const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+          const bool fluid_ok = (j < nlocal) ? (j > i) : above;
+          end += (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
+        }
+        continue;
       }
+      if (end + (k1 - k0) > jlist.size()) grow(jlist, end + (k1 - k0));
+      end += row(scan, k0, k1, jlist.data() + end, inwall);
     }
     if (WRITE) {
       numneigh[i] = (int) end - first[i];
@@ -131,15 +136,19 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   for (int c = 0; c < ncell; c++) bin_start[c + 1] += bin_start[c];
   bin_count.assign(bin_start.begin(), bin_start.end() - 1);    // fill cursors
   bin_atom.resize(nall);
-  bin_x.resize(4 * (size_t) nall);    // x, y, z and the intrusion distance^2 of the particle's type
+  // by bin: x, y, z, the intrusion distance^2 of the particle's type, fluid or not
+  bin_x.resize(nall);
+  bin_y.resize(nall);
+  bin_z.resize(nall);
+  bin_n2.resize(nall);
   bin_fluid.resize(nall);
   for (int i = 0; i < nall; i++) {
     const int k = bin_count[bin_of[i]]++;
     bin_atom[k] = i;
-    bin_x[4 * k] = x[i][0];
-    bin_x[4 * k + 1] = x[i][1];
-    bin_x[4 * k + 2] = x[i][2];
-    bin_x[4 * k + 3] = near2[type[i]];
+    bin_x[k] = x[i][0];
+    bin_y[k] = x[i][1];
+    bin_z[k] = x[i][2];
+    bin_n2[k] = near2[type[i]];
     bin_fluid[k] = fluid[type[i]];
   }
 
@@ -205,7 +214,8 @@ double FluidHalfList::memory_usage() const
   double bytes = (ilist.capacity() + numneigh.capacity() + jlist.capacity() + first.capacity() +
                   bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) *
       sizeof(int);
-  bytes += firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity() + bin_x.capacity() * sizeof(double);
+  bytes += firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity() * sizeof(int);
+  bytes += (bin_x.capacity() + bin_y.capacity() + bin_z.capacity() + bin_n2.capacity()) * sizeof(double);
   return bytes;
 }
 

@@ -44,6 +44,7 @@ class FluidHalfList {
     return {(int) ilist.size(), ilist.data(), numneigh.data(), firstneigh.data()};
   }
   size_t entries() const { return nentries; }    // entries of the last build
+  int simd = 0;    // the path of the candidate test (sph3d_simd.h: SimdPath)
   LAMMPS_NS::bigint builds = 0;    // builds so far, and the seconds they took
   double seconds = 0.0;
   double memory_usage() const;
@@ -52,8 +53,8 @@ class FluidHalfList {
   std::vector<int> ilist, numneigh, jlist, first;
   std::vector<int *> firstneigh;
   std::vector<int> bin_count, bin_start, bin_atom, bin_of;    // cell binning scratch
-  std::vector<double> bin_x;
-  std::vector<char> bin_fluid;
+  std::vector<double> bin_x, bin_y, bin_z, bin_n2;
+  std::vector<int> bin_fluid;
   size_t nentries = 0;
   template <int WRITE, int CHECK>
   size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,

@@ -1,0 +1,293 @@
+/* SPH3D: the hot inner loops in their portable, AVX2 and AVX-512 builds (see
+   sph3d_simd.h). The loops' bodies are written once, as templates inlined
+   into one function per path; only the AVX-512 selections are intrinsics.
+   Compiled with -ffp-contract=off (CMakeLists.txt): every path performs the
+   same IEEE operations on each pair in the same order. */
+
+#include "sph3d_simd.h"
+
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define SPH3D_X86 1
+#include <immintrin.h>
+#else
+#define SPH3D_X86 0
+#endif
+
+#define SPH3D_INLINE inline __attribute__((always_inline))
+
+using namespace SPH3D;
+
+namespace {
+
+/* ----------------------------------------------------------------------
+   Eq. (7) (and the density diffusion) of n pairs from buffers: W'(r)/r into
+   dwr, the rates of a and of each b into dri, drj (restrict: GCC vectorises
+   it only so)
+------------------------------------------------------------------------- */
+
+#define SPH3D_CONTINUITY_PAIRS_ARGS                                                                            \
+  int n, const double *__restrict dx, const double *__restrict dy, const double *__restrict dz,                \
+      const double *__restrict ur, const double *__restrict mj, const double *__restrict rhoj,                  \
+      const double *__restrict irhoj, const double *__restrict ddpref, const double *__restrict kj,             \
+      double *__restrict dwr, double *__restrict dri, double *__restrict drj, const PairConstants &kc, double mi, \
+      double rhoi, double irhoi, double ki, const double *g
+#define SPH3D_CONTINUITY_PAIRS_BODY                                                                            \
+  {                                                                                                             \
+    const double gx = g[0], gy = g[1], gz = g[2];                                                               \
+    for (int k = 0; k < n; k++) {                                                                               \
+      double rsq_reg;                                                                                           \
+      const double dwr_k = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc, rsq_reg);             \
+      dwr[k] = dwr_k;                                                                                           \
+      const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kj[k]) * (gx * dx[k] + gy * dy[k] + gz * dz[k]) : 0.0; \
+      density_rates<DD>(ur[k], dwr_k, rsq_reg, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], hyd, dri[k], \
+                        drj[k]);                                                                                \
+    }                                                                                                           \
+  }
+// the arithmetic, a function of its own per path: GCC vectorises the loop only with
+// the restrict parameters of a function (inlined into its caller it stayed scalar)
+template <int DD> __attribute__((noinline)) void pairs_portable(SPH3D_CONTINUITY_PAIRS_ARGS)
+SPH3D_CONTINUITY_PAIRS_BODY
+#if SPH3D_X86
+template <int DD> __attribute__((noinline, target("avx2"))) void pairs_avx2(SPH3D_CONTINUITY_PAIRS_ARGS)
+SPH3D_CONTINUITY_PAIRS_BODY
+template <int DD> __attribute__((noinline, target("avx512f,avx512vl"))) void pairs_avx512(SPH3D_CONTINUITY_PAIRS_ARGS)
+SPH3D_CONTINUITY_PAIRS_BODY
+#endif
+typedef void (*PairsFn)(int, const double *, const double *, const double *, const double *, const double *,
+                        const double *, const double *, const double *, const double *, double *, double *, double *,
+                        const PairConstants &, double, double, double, double, const double *);
+
+// pass 1, without branches: the entries within the support and r_ab of each
+SPH3D_INLINE int select_scalar(const ContinuityStep &s, const ContinuityRow &a, double *__restrict bdx,
+                               double *__restrict bdy, double *__restrict bdz)
+{
+  const double *const xa = s.xa;
+  const double cut2 = s.kc->cut2;
+  int n = 0;
+  for (int jj = 0; jj < a.jnum; jj++) {
+    const int j = a.jlist[jj];
+    const double dx = a.xi - xa[3 * j], dy = a.yi - xa[3 * j + 1], dz = a.zi - xa[3 * j + 2];
+    a.sj[n] = j;
+    bdx[n] = dx;
+    bdy[n] = dy;
+    bdz[n] = dz;
+    n += (dx * dx + dy * dy + dz * dz < cut2);
+  }
+  return n;
+}
+
+// pass 2: gather the pair data of the n entries, compute, scatter
+template <int DD, PairsFn PAIRS>
+SPH3D_INLINE double continuity_gather(const ContinuityStep &s, const ContinuityRow &a, int n, double *buf)
+{
+  const int jnum = a.jnum;
+  double *__restrict const bdx = buf, *__restrict const bdy = bdx + jnum, *__restrict const bdz = bdy + jnum;
+  double *__restrict const bur = bdz + jnum, *__restrict const bmj = bur + n, *__restrict const brj = bmj + n;
+  double *__restrict const birj = brj + n, *__restrict const bdd = birj + n, *__restrict const bri = bdd + n;
+  double *__restrict const brj_out = bri + n, *__restrict const bkj = brj_out + n;
+  const int *const sj = a.sj;
+  const double *const va = s.va;
+  for (int k = 0; k < n; k++) {
+    const int j = sj[k];
+    bur[k] = (a.vxi - va[3 * j]) * bdx[k] + (a.vyi - va[3 * j + 1]) * bdy[k] + (a.vzi - va[3 * j + 2]) * bdz[k];
+    bmj[k] = s.mass[s.type[j]];
+    brj[k] = s.rho[j];
+    birj[k] = s.irho[j];
+    bdd[k] = a.dd_i[s.type[j]];
+    if (DD == DD_FOURTAKAS) bkj[k] = s.kk[j];
+  }
+  PAIRS(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, a.dwr, bri, brj_out, *s.kc, a.mi, a.rhoi,
+                       a.iri, a.ki, s.g);
+  double drhoi = 0.0;
+  for (int k = 0; k < n; k++) {
+    s.drho[sj[k]] += brj_out[k];
+    drhoi += bri[k];
+  }
+  return drhoi;
+}
+
+template <int DD> int row_portable(const ContinuityStep &s, const ContinuityRow &a, double &drhoi)
+{
+  const int n = select_scalar(s, a, a.buf, a.buf + a.jnum, a.buf + 2 * a.jnum);
+  drhoi = continuity_gather<DD, pairs_portable<DD>>(s, a, n, a.buf);
+  return n;
+}
+
+/* the build's candidate test (sph3d_half_list.cpp): fluid j is kept when it
+   is owned and j > i, or a ghost above i (dz < 0, then dy, then dx) */
+template <int CHECK>
+SPH3D_INLINE int scan_scalar(const ScanRow &r, int k0, int k1, int *__restrict out, bool &inwall)
+{
+  int end = 0;
+  bool near = false;
+  for (int k = k0; k < k1; k++) {
+    const double dx = r.xi - r.bx[k], dy = r.yi - r.by[k], dz = r.zi - r.bz[k];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const int j = r.atom[k];
+    const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+    const bool fluid_ok = (j < r.nlocal) ? (j > r.i) : above;
+    const bool keep = (d2 <= r.rl2) & (j != r.i) & (!r.fluid[k] | fluid_ok);
+    if (CHECK) near |= d2 < r.bn2[k];
+    out[end] = j;
+    end += keep;
+  }
+  inwall |= near;
+  return end;
+}
+
+template <int CHECK> int scan_portable(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
+{
+  return scan_scalar<CHECK>(r, k0, k1, out, inwall);
+}
+
+#if SPH3D_X86
+
+// AVX2: the portable source, compiled for 4 doubles a vector
+template <int DD>
+__attribute__((target("avx2"))) int row_avx2(const ContinuityStep &s, const ContinuityRow &a, double &drhoi)
+{
+  const int n = select_scalar(s, a, a.buf, a.buf + a.jnum, a.buf + 2 * a.jnum);
+  drhoi = continuity_gather<DD, pairs_avx2<DD>>(s, a, n, a.buf);
+  return n;
+}
+
+template <int CHECK>
+__attribute__((target("avx2"))) int scan_avx2(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
+{
+  return scan_scalar<CHECK>(r, k0, k1, out, inwall);
+}
+
+#define SPH3D_AVX512 __attribute__((target("avx512f,avx512vl")))
+
+SPH3D_AVX512 static inline __mmask8 live_mask(int rem)
+{
+  return rem >= 8 ? (__mmask8) 0xFF : (__mmask8) ((1u << rem) - 1u);
+}
+
+// pass 1, 8 entries a vector: gathers of x, a compare, compress-stores (order kept)
+SPH3D_AVX512 static int select_avx512(const ContinuityStep &s, const ContinuityRow &a, double *bdx, double *bdy,
+                                      double *bdz)
+{
+  const double *const xa = s.xa;
+  const __m512d xi = _mm512_set1_pd(a.xi), yi = _mm512_set1_pd(a.yi), zi = _mm512_set1_pd(a.zi);
+  const __m512d cut2 = _mm512_set1_pd(s.kc->cut2), zero = _mm512_setzero_pd();
+  int n = 0;
+  for (int jj = 0; jj < a.jnum; jj += 8) {
+    const __mmask8 live = live_mask(a.jnum - jj);
+    const __m256i j = _mm256_maskz_loadu_epi32(live, a.jlist + jj);
+    const __m256i j3 = _mm256_add_epi32(j, _mm256_add_epi32(j, j));
+    const __m512d dx = _mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j3, xa, 8));
+    const __m512d dy = _mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j3, xa + 1, 8));
+    const __m512d dz = _mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j3, xa + 2, 8));
+    const __m512d d2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, d2, cut2, _CMP_LT_OQ);
+    _mm256_mask_compressstoreu_epi32(a.sj + n, keep, j);
+    _mm512_mask_compressstoreu_pd(bdx + n, keep, dx);
+    _mm512_mask_compressstoreu_pd(bdy + n, keep, dy);
+    _mm512_mask_compressstoreu_pd(bdz + n, keep, dz);
+    n += __builtin_popcount((unsigned) keep);
+  }
+  return n;
+}
+
+template <int DD> SPH3D_AVX512 int row_avx512(const ContinuityStep &s, const ContinuityRow &a, double &drhoi)
+{
+  const int n = select_avx512(s, a, a.buf, a.buf + a.jnum, a.buf + 2 * a.jnum);
+  drhoi = continuity_gather<DD, pairs_avx512<DD>>(s, a, n, a.buf);
+  return n;
+}
+
+// the build's candidate test, 8 candidates a vector
+template <int CHECK> SPH3D_AVX512 int scan_avx512(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
+{
+  const __m512d xi = _mm512_set1_pd(r.xi), yi = _mm512_set1_pd(r.yi), zi = _mm512_set1_pd(r.zi);
+  const __m512d rl2 = _mm512_set1_pd(r.rl2), zero = _mm512_setzero_pd();
+  const __m256i vi = _mm256_set1_epi32(r.i), vnlocal = _mm256_set1_epi32(r.nlocal), izero = _mm256_setzero_si256();
+  int end = 0;
+  __mmask8 near = 0;
+  for (int k = k0; k < k1; k += 8) {
+    const __mmask8 live = live_mask(k1 - k);
+    const __m512d dx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(live, r.bx + k));
+    const __m512d dy = _mm512_sub_pd(yi, _mm512_maskz_loadu_pd(live, r.by + k));
+    const __m512d dz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(live, r.bz + k));
+    const __m512d d2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __m256i j = _mm256_maskz_loadu_epi32(live, r.atom + k);
+    const __mmask8 fluid = _mm256_mask_cmpneq_epi32_mask(live, _mm256_maskz_loadu_epi32(live, r.fluid + k), izero);
+    const __mmask8 above = _mm512_cmp_pd_mask(dz, zero, _CMP_LT_OQ) |
+        (_mm512_cmp_pd_mask(dz, zero, _CMP_EQ_OQ) &
+         (_mm512_cmp_pd_mask(dy, zero, _CMP_LT_OQ) |
+          (_mm512_cmp_pd_mask(dy, zero, _CMP_EQ_OQ) & _mm512_cmp_pd_mask(dx, zero, _CMP_LE_OQ))));
+    const __mmask8 owned = _mm256_cmplt_epi32_mask(j, vnlocal);
+    const __mmask8 fluid_ok = (owned & _mm256_cmpgt_epi32_mask(j, vi)) | (__mmask8) (~owned & above);
+    const __mmask8 keep = live & _mm512_cmp_pd_mask(d2, rl2, _CMP_LE_OQ) & _mm256_cmpneq_epi32_mask(j, vi) &
+        ((__mmask8) ~fluid | fluid_ok);
+    if (CHECK) near |= _mm512_mask_cmp_pd_mask(live, d2, _mm512_maskz_loadu_pd(live, r.bn2 + k), _CMP_LT_OQ);
+    _mm256_mask_compressstoreu_epi32(out + end, keep, j);
+    end += __builtin_popcount((unsigned) keep);
+  }
+  inwall |= near != 0;
+  return end;
+}
+
+#endif    // SPH3D_X86
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+int SPH3D::simd_best()
+{
+  int best = SIMD_PORTABLE;
+#if SPH3D_X86
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) best = SIMD_AVX512;
+  else if (__builtin_cpu_supports("avx2")) best = SIMD_AVX2;
+#endif
+  // SPH3D_SIMD_LIMIT=portable|avx2: run as on a CPU without the wider units (the tests of an older CPU)
+  if (const char *lim = getenv("SPH3D_SIMD_LIMIT"))
+    for (int p = SIMD_PORTABLE; p < best; p++)
+      if (!strcmp(lim, simd_name(p))) best = p;
+  return best;
+}
+
+const char *SPH3D::simd_name(int path)
+{
+  return path == SIMD_AVX512 ? "avx512" : path == SIMD_AVX2 ? "avx2" : "portable";
+}
+
+int SPH3D::simd_parse(const char *s)
+{
+  if (!strcmp(s, "auto")) return simd_best();
+  for (int p = SIMD_PORTABLE; p <= SIMD_AVX512; p++)
+    if (!strcmp(s, simd_name(p))) return p;
+  return -1;
+}
+
+ContinuityRowFn SPH3D::continuity_row(int path, int dd)
+{
+  static const ContinuityRowFn portable[3] = {&row_portable<0>, &row_portable<1>, &row_portable<2>};
+#if SPH3D_X86
+  static const ContinuityRowFn avx2[3] = {&row_avx2<0>, &row_avx2<1>, &row_avx2<2>};
+  static const ContinuityRowFn avx512[3] = {&row_avx512<0>, &row_avx512<1>, &row_avx512<2>};
+  if (path == SIMD_AVX512) return avx512[dd];
+  if (path == SIMD_AVX2) return avx2[dd];
+#endif
+  return portable[dd];
+}
+
+ScanRowFn SPH3D::scan_row(int path, int check)
+{
+  static const ScanRowFn portable[2] = {&scan_portable<0>, &scan_portable<1>};
+#if SPH3D_X86
+  static const ScanRowFn avx2[2] = {&scan_avx2<0>, &scan_avx2<1>};
+  static const ScanRowFn avx512[2] = {&scan_avx512<0>, &scan_avx512<1>};
+  if (path == SIMD_AVX512) return avx512[check];
+  if (path == SIMD_AVX2) return avx2[check];
+#endif
+  return portable[check];
+}
