@@ -361,8 +361,9 @@ bigint PairSPH3D::count_fluid(int groupbit)
 
 double PairSPH3D::memory_usage()
 {
-  double bytes = Pair::memory_usage() + 3.0 * nmax * sizeof(double);
-  bytes += half.memory_usage() + support.memory_usage() + cbuf.capacity() * sizeof(double);
+  double bytes = Pair::memory_usage() + (2.0 * nmax + nddk) * sizeof(double);
+  bytes += half.memory_usage() + support.memory_usage() + cbuf.capacity() * sizeof(double) +
+           sbuf.capacity() * sizeof(int);
   bytes += wsum.capacity() * sizeof(double) + bpairs.capacity() * sizeof(int);    // wallrho extrapolate
   return bytes;
 }

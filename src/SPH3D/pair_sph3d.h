@@ -104,7 +104,8 @@ class PairSPH3D : public Pair {
   // per particle (owned + ghost)
   int nmax;
   double *press, *inv_rho;    // p (Eq. 2) and 1/rho
-  double *ddk;                // rho/c^2 = rho drho/dp (the hydrostatic density diffusion)
+  double *ddk;                // rho/c^2 = rho drho/dp (the hydrostatic density diffusion only)
+  int nddk = 0;               // its length
   void grow_particle_arrays();
   void particle_state();      // press and inv_rho
   void diffusion_state();     // inv_rho and ddk
@@ -116,6 +117,7 @@ class PairSPH3D : public Pair {
   bigint builds_at_init;           // half.builds when init_style ran (its next build is the run's first)
   SPH3D::SupportPairs support;     // from continuity(), for the force loop of the same step
   std::vector<double> cbuf;        // per-particle pair buffers of the vectorised continuity loop
+  std::vector<int> sbuf;
   bigint sorted_at;                // neighbour build whose lists were last sorted (ordered)
   bigint npairs;                   // pairs within the support in the last compute()
   bigint npips;                    // the same as DualSPHysics counts interactions (both sides of each pair)

@@ -6,8 +6,8 @@
 
    Boundary particles take part as particle b of fluid a and get drho from
    their fluid neighbours; boundary-boundary pairs are never listed. With the
-   own half list the loop also leaves the pairs within the support and their
-   W'(r)/r (SupportPairs) for the force loop of the same step. */
+   own half list the loop also marks the entries within the support
+   (SupportPairs, a bit each) for the force loop of the same step. */
 
 #include "pair_sph3d.h"
 #include "sph3d_simd.h"
@@ -231,9 +231,9 @@ void PairSPH3D::density_beyond_bound(int i)
 /* ----------------------------------------------------------------------
    LIST (ListMode): HALF_NEWTON_OFF, HALF_NEWTON_ON, FULL_ORDERED (each
    particle sums into itself only), OWN_SUPPORT: the own half list, whose
-   pairs within the support are written with their W'(r)/r to `support` for
-   the force loop (a branch-free loop over every entry, W'(r)/r being 0 beyond
-   the support, was measured 15 % slower: the entries beyond it are 30 %)
+   entries within the support are marked in `support` for the force loop (a
+   branch-free loop over every entry, W'(r)/r being 0 beyond the support, was
+   measured 15 % slower: the entries beyond it are 30 %)
 ------------------------------------------------------------------------- */
 
 template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
@@ -251,15 +251,10 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
   const PairConstants kc(par.h, par.eta);
   const double *const g = gravity();
   const double *const kk = ddk;    // rho/c^2, DD_FOURTAKAS only
-  if (LIST == OWN_SUPPORT) {
-    support.first.resize(L.inum);
-    support.num.resize(L.inum);
-  }
+  if (LIST == OWN_SUPPORT) support.first.resize(L.inum);
   const ContinuityStep step = {xa, va, mass, rho, irho, kk, g, type, drho, &kc};
   const ContinuityRowFn row_fn = continuity_row(simd_path, DD);
-  int *nj = support.j.data();
-  double *ndwr = support.dwr.data();
-  int pos = 0;
+  int words = 0;    // mask words so far
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
@@ -271,21 +266,19 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
     const int *jlist = L.firstneigh[i];
     const int jnum = L.numneigh[i];
     if (LIST == OWN_SUPPORT) {
-      // the entries within the support into support.j, their W'(r)/r, the rates
-      // (sph3d_simd.cpp: pass 1 selects without branches, a branch on r < 2.5h
-      // mispredicting on a third of the entries; pass 2 gathers, computes, scatters)
-      support.first[ii] = pos;
-      if ((size_t) (pos + jnum) > support.j.size()) {
-        grow(support.j, pos + jnum);
-        grow(support.dwr, pos + jnum);
-        nj = support.j.data();
-        ndwr = support.dwr.data();
-      }
-      if ((int) cbuf.size() < 11 * jnum) cbuf.resize(11 * jnum);
+      // the entries within the support (a bit each in support.mask, for the force
+      // loop) and their rates (sph3d_simd.cpp: pass 1 selects without branches, a
+      // branch on r < 2.5h mispredicting on a third of the entries; pass 2
+      // gathers, computes, scatters)
+      support.first[ii] = words;
+      const int nw = (jnum + 63) / 64;
+      if ((size_t) (words + nw) > support.mask.size()) grow(support.mask, words + nw);
+      if ((int) cbuf.size() < 12 * jnum) cbuf.resize(12 * jnum);
+      if ((int) sbuf.size() < jnum) sbuf.resize(jnum);
       const ContinuityRow row = {jlist, jnum, xi, yi, zi, vxi, vyi, vzi, mi, rhoi, iri, ki, dd_i,
-                                 nj + pos, ndwr + pos, cbuf.data()};
-      const int n = support.num[ii] = row_fn(step, row, drhoi);
-      pos += n;
+                                 support.mask.data() + words, sbuf.data(), cbuf.data()};
+      row_fn(step, row, drhoi);
+      words += nw;
     } else {
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;

@@ -11,11 +11,12 @@
 
    The loop runs over one of four lists (ListMode): LAMMPS's half list with
    newton off or on, LAMMPS's full list summed in atom-ID order (summation
-   ordered), or, by default (newton on, summation fast), the pairs within the
-   support that continuity() left from SPH3D's own half list this step, with
-   their W'(r)/r. */
+   ordered), or, by default (newton on, summation fast), the entries of
+   SPH3D's own half list that continuity() found within the support this
+   step. */
 
 #include "pair_sph3d.h"
+#include "sph3d_simd.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -45,8 +46,14 @@ void PairSPH3D::grow_particle_arrays()
     memory->destroy(ddk);
     memory->create(press, nmax, "pair:sph3d:press");
     memory->create(inv_rho, nmax, "pair:sph3d:inv_rho");
+    ddk = nullptr;
+    nddk = 0;
+  }
+  // rho/c^2 only for the hydrostatic density diffusion (8 B a particle the others do not pay)
+  if (par.ddiff > 0.0 && par.ddiff_form == DD_FOURTAKAS && nddk < nmax) {
+    memory->destroy(ddk);
     memory->create(ddk, nmax, "pair:sph3d:ddk");
-    std::fill(ddk, ddk + nmax, 0.0);    // stays 0 for the Molteni form
+    nddk = nmax;
   }
 }
 
@@ -111,8 +118,9 @@ void PairSPH3D::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the list of the force loop: the support pairs of this step when
-   continuity() left them on the current own list, else the list itself
+   the list of the force loop: the own list's entries within the support
+   when continuity() marked them this step on the current list, else the
+   list itself
 ------------------------------------------------------------------------- */
 
 int PairSPH3D::list_mode() const
@@ -148,8 +156,6 @@ PairList PairSPH3D::lists()
                    atom->x[i][0], atom->x[i][1], atom->x[i][2]);
       }
       if (half.intruder >= 0) fluid_in_wall(half.intruder, half.intruder_j);
-      const double f = KernelM5::support * par.h / (KernelM5::support * par.h + neighbor->skin);
-      support.reserve_for(half.entries(), f * f * f);
     }
     return half.list();
   }
@@ -204,10 +210,10 @@ void PairSPH3D::sort_neighbors()
 }
 
 /* ----------------------------------------------------------------------
-   Eq. (8) over one list. OWN_SUPPORT reads the pairs within the support and
-   their W'(r)/r from continuity() (a buffered, vectorised form of this loop,
-   as in the continuity loop, was measured 50 % slower: the force loop has
-   little arithmetic per gathered value).
+   Eq. (8) over one list. OWN_SUPPORT visits the entries that continuity()
+   found within the support (a buffered, vectorised form of this loop, as in
+   the continuity loop, was measured 50 % slower with SSE2 and again slower
+   with AVX-512: the force loop has little arithmetic per gathered value).
 ------------------------------------------------------------------------- */
 
 template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(const PairList &L)
@@ -226,6 +232,14 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
   // the (b,a) force goes to b too, but for pairs another rank also has
   constexpr bool third_law = (LIST == HALF_NEWTON_ON || LIST == OWN_SUPPORT);
   bigint np = 0, nghost = 0;    // pairs, and (newton off) those with a ghost
+  const ForceGeometryFn geometry = force_geometry(simd_path);
+  int maxnum = 0;    // OWN_SUPPORT: buffers for one particle's pairs
+  if (LIST == OWN_SUPPORT)
+    for (int ii = 0; ii < L.inum; ii++) maxnum = std::max(maxnum, L.numneigh[L.ilist[ii]]);
+  if ((int) cbuf.size() < 4 * maxnum) cbuf.resize(4 * maxnum);
+  if ((int) sbuf.size() < maxnum) sbuf.resize(maxnum);
+  int *const gj = sbuf.data();
+  double *const gx = cbuf.data(), *const gy = gx + maxnum, *const gz = gy + maxnum, *const gw = gz + maxnum;
 
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
@@ -235,20 +249,10 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
     const double mi = mass[itype], pi = prs[i], iri = irho[i], rhoi = rho[i];
     const ForceCoeffs *const c_i = &fcoeff[itype * n1];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-    const int *const jlist = (LIST == OWN_SUPPORT) ? support.j.data() + support.first[ii] : L.firstneigh[i];
-    const double *const dwr_near = (LIST == OWN_SUPPORT) ? support.dwr.data() + support.first[ii] : nullptr;
-    const int jnum = (LIST == OWN_SUPPORT) ? support.num[ii] : L.numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-      double dwr;    // grad_a w_ab = dwr r_ab
-      if (LIST == OWN_SUPPORT) {
-        dwr = dwr_near[jj];
-      } else {
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= kc.cut2) continue;
-        dwr = grad_over_r(rsq, kc);
-      }
+    const int *const jlist = L.firstneigh[i];
+    const int jnum = L.numneigh[i];
+    // the pair (i, j) within the support, r_ab = (dx, dy, dz), grad_a w_ab = dwr r_ab
+    auto pair = [&](int j, double dx, double dy, double dz, double dwr) {
       np++;
       const int jtype = type[j];
       const double dvx = vxi - va[3 * j], dvy = vyi - va[3 * j + 1], dvz = vzi - va[3 * j + 2];
@@ -274,6 +278,20 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
         } else {
           ev_tally(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fpair, dx, dy, dz);
         }
+      }
+    };
+    if (LIST == OWN_SUPPORT) {
+      // the entries the continuity loop of this step found within the support (a
+      // bit each), in the list's order, their r_ab and W'(r)/r (sph3d_simd.cpp)
+      const int n = geometry(jlist, jnum, support.mask.data() + support.first[ii], xa, xi, yi, zi, kc, gj, gx, gy,
+                             gz, gw);
+      for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
+    } else {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
       }
     }
     fa[3 * i] += fxi;

@@ -22,71 +22,81 @@
 using namespace SPH3D;
 
 /* ----------------------------------------------------------------------
-   the candidates, cell row by cell row, tested without branches: each is
-   written at the end of the list and kept (the end advanced) only when it
-   passes. WRITE = 0 only counts. Returns the entries.
+   the candidates of each owned fluid particle, cell row by cell row, tested
+   without branches (sph3d_simd.h: each is written at the end of the
+   particle's entries and kept, the end advanced, only when it passes).
+   Returns the entries.
 ------------------------------------------------------------------------- */
 
-template <int WRITE, int CHECK>
-size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nlocal, const int *n,
-                                 const std::vector<int> &rows, double rl2, const std::vector<char> &fluid,
-                                 const std::vector<double> &near2)
+size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nlocal, const std::vector<int> &rows,
+                                 double rl2, const std::vector<char> &fluid)
 {
-  size_t end = 0;
-  if (WRITE) ilist.clear();
+  size_t total = 0;
+  ilist.clear();
   // the candidate test of a row of cells, on the vector path of the build (sph3d_simd.h)
-  ScanRow scan = {bin_x.data(), bin_y.data(), bin_z.data(), bin_n2.data(), bin_atom.data(), bin_fluid.data(),
-                  0.0, 0.0, 0.0, rl2, 0, nlocal};
-  const ScanRowFn row = scan_row(simd, CHECK);
+  ScanRow scan = {bin_x.data(), bin_y.data(), bin_z.data(), bin_atom.data(), 0.0, 0.0, 0.0, rl2, 0, nlocal};
+  const ScanRowFn row = scan_row(simd);
+  size_t page = 0, used = 0;    // the page written, and its entries so far
+  std::vector<int> ks;          // the rows' candidate ranges of particle i
   for (int i = 0; i < nlocal; i++) {
     if (!fluid[type[i]]) continue;
-    if (WRITE) {
-      ilist.push_back(i);
-      first[i] = (int) end;
-    }
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    bool inwall = false;    // closer to a particle than its type's intrusion distance (bin_n2)
-    scan.xi = xi;
-    scan.yi = yi;
-    scan.zi = zi;
+    ilist.push_back(i);
+    scan.xi = x[i][0];
+    scan.yi = x[i][1];
+    scan.zi = x[i][2];
     scan.i = i;
-    const int c = bin_of[i];
-    const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+    const int cx = coord(scan.xi, 0), cy = coord(scan.yi, 1), cz = coord(scan.zi, 2);
+    ks.clear();
+    size_t bound = 0;    // candidates: the scan writes each before it keeps or drops it
     for (size_t s3 = 0; s3 < rows.size(); s3 += 3) {
       const int Y = cy + rows[s3], Z = cz + rows[s3 + 1];
-      if (Y < 0 || Y >= n[1] || Z < 0 || Z >= n[2]) continue;
-      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], n[0] - 1);
-      const int crow = (Z * n[1] + Y) * n[0];
-      const int k0 = bin_start[crow + X0], k1 = bin_start[crow + X1 + 1];
-      if (!WRITE) {
-        for (int k = k0; k < k1; k++) {
-          const double dx = xi - bin_x[k], dy = yi - bin_y[k], dz = zi - bin_z[k];
-          const int j = bin_atom[k];
-          const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
-          const bool fluid_ok = (j < nlocal) ? (j > i) : above;
-          end += (dx * dx + dy * dy + dz * dz <= rl2) & (j != i) & (!bin_fluid[k] | fluid_ok);
-        }
-        continue;
-      }
-      if (end + (k1 - k0) > jlist.size()) grow(jlist, end + (k1 - k0));
-      end += row(scan, k0, k1, jlist.data() + end, inwall);
+      if (Y < 0 || Y >= ncells[1] || Z < 0 || Z >= ncells[2]) continue;
+      const int X0 = std::max(cx - rows[s3 + 2], 0), X1 = std::min(cx + rows[s3 + 2], ncells[0] - 1);
+      const int crow = (Z * ncells[1] + Y) * ncells[0];
+      ks.push_back(bin_start[crow + X0]);
+      ks.push_back(bin_start[crow + X1 + 1]);
+      bound += ks.back() - ks[ks.size() - 2];
     }
-    if (WRITE) {
-      numneigh[i] = (int) end - first[i];
-      if (CHECK && inwall && intruder < 0) {    // rare: which particle (the list holds every boundary particle near i)
-        for (size_t e = first[i]; e < end; e++) {
-          const int j = jlist[e];
-          const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-          if (!fluid[type[j]] && dx * dx + dy * dy + dz * dz < near2[type[j]]) {
-            intruder = i;
-            intruder_j = j;
-            break;
-          }
-        }
+    // i's entries on one page: the next one if this one has no room for the candidates
+    if (page < pages.size() && used + bound > pages[page].size()) {
+      page++;
+      used = 0;
+    }
+    if (page == pages.size()) pages.emplace_back(std::max(static_cast<size_t>(PAGE), bound));
+    if (pages[page].size() < bound) pages[page].resize(bound);    // a page of its own for a huge neighbourhood
+    int *const out = pages[page].data() + used;
+    int n = 0;
+    for (size_t r = 0; r < ks.size(); r += 2) n += row(scan, ks[r], ks[r + 1], out + n);
+    firstneigh[i] = out;
+    numneigh[i] = n;
+    used += n;
+    total += n;
+  }
+  return total;
+}
+
+/* ----------------------------------------------------------------------
+   the first owned fluid particle (in list order) closer to a boundary
+   particle j of type t than sqrt(near2[t]), and that j (its first such
+   entry): a fluid particle inside a wall's fictitious layers. Every boundary
+   particle near i is in i's list.
+------------------------------------------------------------------------- */
+
+void FluidHalfList::find_intruder(const double *const *x, const int *type, const std::vector<char> &fluid,
+                                  const std::vector<double> &near2)
+{
+  for (const int i : ilist) {
+    const int *const js = firstneigh[i];
+    for (int k = 0; k < numneigh[i]; k++) {
+      const int j = js[k], t = type[j];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      if (!fluid[t] && dx * dx + dy * dy + dz * dz < near2[t]) {
+        intruder = i;
+        intruder_j = j;
+        return;
       }
     }
   }
-  return end;
 }
 
 void FluidHalfList::build(const double *const *x, const int *type, int nlocal, int nall,
@@ -97,7 +107,6 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   builds++;
   const double rl2 = rl * rl;
   numneigh.assign(nlocal, 0);
-  first.assign(nlocal, 0);
   firstneigh.assign(nlocal, nullptr);
   ilist.clear();
   nentries = 0;
@@ -122,34 +131,29 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
     if (ncell <= 8 * (LAMMPS_NS::bigint) nall + 1000) break;
     cell *= 1.5;
   }
-  const double inv_cell = 1.0 / cell;
-  const int ncell = n[0] * n[1] * n[2];
-  auto coord = [&](double v, int d) { return std::min((int) ((v - lo[d]) * inv_cell), n[d] - 1); };
-
-  bin_of.resize(nall);
-  bin_start.assign(ncell + 1, 0);
-  for (int i = 0; i < nall; i++) {
-    const int c = (coord(x[i][2], 2) * n[1] + coord(x[i][1], 1)) * n[0] + coord(x[i][0], 0);
-    bin_of[i] = c;
-    bin_start[c + 1]++;
+  inv_cell = 1.0 / cell;
+  for (int d = 0; d < 3; d++) {
+    cell_lo[d] = lo[d];
+    ncells[d] = n[d];
   }
+  const int ncell = n[0] * n[1] * n[2];
+  auto cell_of = [&](int i) { return (coord(x[i][2], 2) * n[1] + coord(x[i][1], 1)) * n[0] + coord(x[i][0], 0); };
+
+  bin_start.assign(ncell + 1, 0);
+  for (int i = 0; i < nall; i++) bin_start[cell_of(i) + 1]++;
   for (int c = 0; c < ncell; c++) bin_start[c + 1] += bin_start[c];
   bin_count.assign(bin_start.begin(), bin_start.end() - 1);    // fill cursors
   bin_atom.resize(nall);
-  // by bin: x, y, z, the intrusion distance^2 of the particle's type, fluid or not
+  // by bin: x, y, z, and the index (~index for a fluid particle: sph3d_simd.h)
   bin_x.resize(nall);
   bin_y.resize(nall);
   bin_z.resize(nall);
-  bin_n2.resize(nall);
-  bin_fluid.resize(nall);
   for (int i = 0; i < nall; i++) {
-    const int k = bin_count[bin_of[i]]++;
-    bin_atom[k] = i;
+    const int k = bin_count[cell_of(i)]++;
+    bin_atom[k] = fluid[type[i]] ? ~i : i;
     bin_x[k] = x[i][0];
     bin_y[k] = x[i][1];
     bin_z[k] = x[i][2];
-    bin_n2[k] = near2[type[i]];
-    bin_fluid[k] = fluid[type[i]];
   }
 
   // stencil, by rows of cells along x (consecutive in memory): for each
@@ -171,19 +175,13 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
       rows.push_back(r);
     }
 
-  // the first build counts its entries before it stores them, so that the
-  // list is allocated once at its size (growing it step by step touched
-  // several times its size: the peak memory, docs/benchmarks/README.md)
-  if (jlist.empty()) {
-    const size_t count = scan_cells<0, 0>(x, type, nlocal, n, rows, rl2, fluid, near2);
-    jlist.reserve(count + count / 8 + 1024);
-    jlist.resize(jlist.capacity());
-  }
+  // the entries go to pages of PAGE (or more) ints, added as the list grows and kept
+  // (no copy: a list that grew in place had touched several times its size at the
+  // peak, docs/benchmarks/README.md)
+  nentries = scan_cells(x, type, nlocal, rows, rl2, fluid);
   bool check = false;
   for (const double v : near2) check |= v > 0.0;
-  nentries = check ? scan_cells<1, 1>(x, type, nlocal, n, rows, rl2, fluid, near2)
-                   : scan_cells<1, 0>(x, type, nlocal, n, rows, rl2, fluid, near2);
-  for (const int i : ilist) firstneigh[i] = jlist.data() + first[i];
+  if (check) find_intruder(x, type, fluid, near2);
   if (same2 > 0.0) find_coincident(x, same2);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -196,7 +194,7 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
 void FluidHalfList::find_coincident(const double *const *x, double same2)
 {
   for (const int i : ilist) {
-    const int *const js = jlist.data() + first[i];
+    const int *const js = firstneigh[i];
     for (int k = 0; k < numneigh[i]; k++) {
       const int j = js[k];
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
@@ -211,31 +209,16 @@ void FluidHalfList::find_coincident(const double *const *x, double same2)
 
 double FluidHalfList::memory_usage() const
 {
-  double bytes = (ilist.capacity() + numneigh.capacity() + jlist.capacity() + first.capacity() +
-                  bin_count.capacity() + bin_start.capacity() + bin_atom.capacity() + bin_of.capacity()) *
+  double bytes = (ilist.capacity() + numneigh.capacity() + bin_count.capacity() + bin_start.capacity() +
+                  bin_atom.capacity()) *
       sizeof(int);
-  bytes += firstneigh.capacity() * sizeof(int *) + bin_fluid.capacity() * sizeof(int);
-  bytes += (bin_x.capacity() + bin_y.capacity() + bin_z.capacity() + bin_n2.capacity()) * sizeof(double);
+  for (const auto &p : pages) bytes += p.capacity() * sizeof(int);
+  bytes += firstneigh.capacity() * sizeof(int *);
+  bytes += (bin_x.capacity() + bin_y.capacity() + bin_z.capacity()) * sizeof(double);
   return bytes;
-}
-
-/* ----------------------------------------------------------------------
-   the support pairs are at most the entries; allocated once, at the first
-   build, from the volume ratio (2.5h / (2.5h + skin))^3 with a margin, and
-   grown by a quarter in the continuity loop if ever short
-------------------------------------------------------------------------- */
-
-void SupportPairs::reserve_for(size_t entries, double support_fraction)
-{
-  if (!j.empty()) return;
-  const size_t cap = (size_t) (std::min(1.0, 1.1 * support_fraction) * (double) entries) + 1024;
-  j.reserve(cap);
-  j.resize(cap);
-  dwr.reserve(cap);
-  dwr.resize(cap);
 }
 
 double SupportPairs::memory_usage() const
 {
-  return (j.capacity() + first.capacity() + num.capacity()) * sizeof(int) + dwr.capacity() * sizeof(double);
+  return mask.capacity() * sizeof(uint64_t) + first.capacity() * sizeof(int);
 }

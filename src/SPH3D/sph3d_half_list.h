@@ -7,6 +7,8 @@
 
 #include "lmptype.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace SPH3D {
@@ -35,7 +37,7 @@ class FluidHalfList {
              double rl, const std::vector<double> &near2, double same2 = 0.0);
   // after a build: an owned fluid particle closer to a particle j of type t
   // than sqrt(near2[t]) (a fluid particle inside a wall's fictitious layers),
-  // and that j; -1 if none (checked within the build's own scan: no pass more)
+  // and that j; -1 if none (a pass over the new list, when a near2 is > 0)
   int intruder = -1, intruder_j = -1;
   // with same2 > 0: a listed pair closer than sqrt(same2) (two particles at one position); -1 if none
   int same_i = -1, same_j = -1;
@@ -50,31 +52,39 @@ class FluidHalfList {
   double memory_usage() const;
 
  private:
-  std::vector<int> ilist, numneigh, jlist, first;
+  std::vector<int> ilist, numneigh;
+  static constexpr size_t PAGE = 1 << 18;    // entries of a page of the list (1 MiB)
+  std::vector<std::vector<int>> pages;        // the entries, each particle's on one page
   std::vector<int *> firstneigh;
-  std::vector<int> bin_count, bin_start, bin_atom, bin_of;    // cell binning scratch
-  std::vector<double> bin_x, bin_y, bin_z, bin_n2;
-  std::vector<int> bin_fluid;
+  // cell binning scratch: by cell, the particles' index (~index for a fluid one) and position
+  std::vector<int> bin_count, bin_start, bin_atom;
+  std::vector<double> bin_x, bin_y, bin_z;
+  double cell_lo[3] = {0.0, 0.0, 0.0}, inv_cell = 1.0;
+  int ncells[3] = {1, 1, 1};
+  int coord(double v, int d) const { return std::min((int) ((v - cell_lo[d]) * inv_cell), ncells[d] - 1); }
   size_t nentries = 0;
-  template <int WRITE, int CHECK>
-  size_t scan_cells(const double *const *x, const int *type, int nlocal, const int *n, const std::vector<int> &rows,
-                    double rl2, const std::vector<char> &fluid, const std::vector<double> &near2);
+  size_t scan_cells(const double *const *x, const int *type, int nlocal, const std::vector<int> &rows, double rl2,
+                    const std::vector<char> &fluid);
+  void find_intruder(const double *const *x, const int *type, const std::vector<char> &fluid,
+                     const std::vector<double> &near2);
   void find_coincident(const double *const *x, double same2);
 };
 
-/* the pairs of a half list within the support, with W'(r)/r of each, written
-   by the continuity loop (Eq. 7) of one step and read by the force loop
-   (Eq. 8) of the same step: the positions do not move in between. Valid only
-   for the step and the list build it was made at. */
+/* which entries of the own half list lie within the support at one step:
+   one bit per entry, written by the continuity loop (Eq. 7) of the step and
+   read by the force loop (Eq. 8) of the same step (the positions do not move
+   in between), which recomputes W'(r)/r of those pairs (storing it with the
+   pair's index took 12 B a pair, the largest array of the style: 72 MB at the
+   paper's resolution, docs/benchmarks/README.md). Valid only for the step
+   and the list build it was made at. */
 struct SupportPairs {
-  std::vector<int> j, first, num;    // per fluid particle (ilist order): first, count into j
-  std::vector<double> dwr;             // W'(r)/r of each pair
+  std::vector<uint64_t> mask;    // per fluid particle (ilist order) from word first[ii]: bit k, its entry k
+  std::vector<int> first;
   LAMMPS_NS::bigint step = -1, build = -1;
   bool valid(LAMMPS_NS::bigint now_step, LAMMPS_NS::bigint now_build) const
   {
     return step == now_step && build == now_build;
   }
-  void reserve_for(size_t entries, double support_fraction);
   double memory_usage() const;
 };
 

@@ -23,8 +23,8 @@ using namespace SPH3D;
 namespace {
 
 /* ----------------------------------------------------------------------
-   Eq. (7) (and the density diffusion) of n pairs from buffers: W'(r)/r into
-   dwr, the rates of a and of each b into dri, drj (restrict: GCC vectorises
+   Eq. (7) (and the density diffusion) of n pairs from buffers: the rates of a
+   and of each b into dri, drj (restrict: GCC vectorises
    it only so)
 ------------------------------------------------------------------------- */
 
@@ -32,7 +32,7 @@ namespace {
   int n, const double *__restrict dx, const double *__restrict dy, const double *__restrict dz,                \
       const double *__restrict ur, const double *__restrict mj, const double *__restrict rhoj,                  \
       const double *__restrict irhoj, const double *__restrict ddpref, const double *__restrict kj,             \
-      double *__restrict dwr, double *__restrict dri, double *__restrict drj, const PairConstants &kc, double mi, \
+      double *__restrict dri, double *__restrict drj, const PairConstants &kc, double mi,                        \
       double rhoi, double irhoi, double ki, const double *g
 #define SPH3D_CONTINUITY_PAIRS_BODY                                                                            \
   {                                                                                                             \
@@ -40,7 +40,6 @@ namespace {
     for (int k = 0; k < n; k++) {                                                                               \
       double rsq_reg;                                                                                           \
       const double dwr_k = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc, rsq_reg);             \
-      dwr[k] = dwr_k;                                                                                           \
       const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kj[k]) * (gx * dx[k] + gy * dy[k] + gz * dz[k]) : 0.0; \
       density_rates<DD>(ur[k], dwr_k, rsq_reg, mi, mj[k], rhoi, rhoj[k], irhoi, irhoj[k], ddpref[k], hyd, dri[k], \
                         drj[k]);                                                                                \
@@ -57,7 +56,7 @@ template <int DD> __attribute__((noinline, target("avx512f,avx512vl"))) void pai
 SPH3D_CONTINUITY_PAIRS_BODY
 #endif
 typedef void (*PairsFn)(int, const double *, const double *, const double *, const double *, const double *,
-                        const double *, const double *, const double *, const double *, double *, double *, double *,
+                        const double *, const double *, const double *, const double *, double *, double *,
                         const PairConstants &, double, double, double, double, const double *);
 
 // pass 1, without branches: the entries within the support and r_ab of each
@@ -67,14 +66,17 @@ SPH3D_INLINE int select_scalar(const ContinuityStep &s, const ContinuityRow &a, 
   const double *const xa = s.xa;
   const double cut2 = s.kc->cut2;
   int n = 0;
+  for (int w = 0; w < (a.jnum + 63) / 64; w++) a.mask[w] = 0;
   for (int jj = 0; jj < a.jnum; jj++) {
     const int j = a.jlist[jj];
     const double dx = a.xi - xa[3 * j], dy = a.yi - xa[3 * j + 1], dz = a.zi - xa[3 * j + 2];
+    const bool keep = dx * dx + dy * dy + dz * dz < cut2;
     a.sj[n] = j;
     bdx[n] = dx;
     bdy[n] = dy;
     bdz[n] = dz;
-    n += (dx * dx + dy * dy + dz * dz < cut2);
+    a.mask[jj >> 6] |= (uint64_t) keep << (jj & 63);
+    n += keep;
   }
   return n;
 }
@@ -99,7 +101,7 @@ SPH3D_INLINE double continuity_gather(const ContinuityStep &s, const ContinuityR
     bdd[k] = a.dd_i[s.type[j]];
     if (DD == DD_FOURTAKAS) bkj[k] = s.kk[j];
   }
-  PAIRS(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, a.dwr, bri, brj_out, *s.kc, a.mi, a.rhoi,
+  PAIRS(n, bdx, bdy, bdz, bur, bmj, brj, birj, bdd, bkj, bri, brj_out, *s.kc, a.mi, a.rhoi,
                        a.iri, a.ki, s.g);
   double drhoi = 0.0;
   for (int k = 0; k < n; k++) {
@@ -116,32 +118,66 @@ template <int DD> int row_portable(const ContinuityStep &s, const ContinuityRow 
   return n;
 }
 
-/* the build's candidate test (sph3d_half_list.cpp): fluid j is kept when it
-   is owned and j > i, or a ghost above i (dz < 0, then dy, then dx) */
-template <int CHECK>
-SPH3D_INLINE int scan_scalar(const ScanRow &r, int k0, int k1, int *__restrict out, bool &inwall)
+/* ----------------------------------------------------------------------
+   the force loop's pair geometry: the marked entries, r_ab, then W'(r)/r in
+   a loop of its own per path (vectorised: restrict parameters)
+------------------------------------------------------------------------- */
+
+#define SPH3D_DWR_ARGS                                                                                        \
+  int n, const double *__restrict dx, const double *__restrict dy, const double *__restrict dz,               \
+      double *__restrict dwr, const PairConstants &kc
+#define SPH3D_DWR_BODY                                                                                        \
+  {                                                                                                            \
+    for (int k = 0; k < n; k++) dwr[k] = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc);        \
+  }
+__attribute__((noinline)) void dwr_portable(SPH3D_DWR_ARGS) SPH3D_DWR_BODY
+#if SPH3D_X86
+__attribute__((noinline, target("avx2"))) void dwr_avx2(SPH3D_DWR_ARGS) SPH3D_DWR_BODY
+__attribute__((noinline, target("avx512f,avx512vl"))) void dwr_avx512(SPH3D_DWR_ARGS) SPH3D_DWR_BODY
+#endif
+typedef void (*DwrFn)(int, const double *, const double *, const double *, double *, const PairConstants &);
+
+SPH3D_INLINE int marked_scalar(const int *jlist, int jnum, const uint64_t *mask, const double *xa, double xi,
+                               double yi, double zi, int *sj, double *dx, double *dy, double *dz)
+{
+  int n = 0;
+  for (int w = 0; w < (jnum + 63) / 64; w++)
+    for (uint64_t bits = mask[w]; bits != 0; bits &= bits - 1) {
+      const int j = jlist[64 * w + __builtin_ctzll(bits)];
+      sj[n] = j;
+      dx[n] = xi - xa[3 * j];
+      dy[n] = yi - xa[3 * j + 1];
+      dz[n] = zi - xa[3 * j + 2];
+      n++;
+    }
+  return n;
+}
+
+template <DwrFn DWR>
+SPH3D_INLINE int geometry_scalar(const int *jlist, int jnum, const uint64_t *mask, const double *xa, double xi,
+                                 double yi, double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
+                                 double *dz, double *dwr)
+{
+  const int n = marked_scalar(jlist, jnum, mask, xa, xi, yi, zi, sj, dx, dy, dz);
+  DWR(n, dx, dy, dz, dwr, kc);
+  return n;
+}
+
+int geometry_portable(const int *jlist, int jnum, const uint64_t *mask, const double *xa, double xi, double yi,
+                      double zi, const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr)
+{
+  return geometry_scalar<dwr_portable>(jlist, jnum, mask, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr);
+}
+
+// the build's candidate test (sph3d_simd.h)
+SPH3D_INLINE int scan_scalar(const ScanRow &r, int k0, int k1, int *__restrict out)
 {
   int end = 0;
-  bool near = false;
-  for (int k = k0; k < k1; k++) {
-    const double dx = r.xi - r.bx[k], dy = r.yi - r.by[k], dz = r.zi - r.bz[k];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    const int j = r.atom[k];
-    const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
-    const bool fluid_ok = (j < r.nlocal) ? (j > r.i) : above;
-    const bool keep = (d2 <= r.rl2) & (j != r.i) & (!r.fluid[k] | fluid_ok);
-    if (CHECK) near |= d2 < r.bn2[k];
-    out[end] = j;
-    end += keep;
-  }
-  inwall |= near;
+  for (int k = k0; k < k1; k++) end += scan_candidate(r, k, out + end, 0);
   return end;
 }
 
-template <int CHECK> int scan_portable(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
-{
-  return scan_scalar<CHECK>(r, k0, k1, out, inwall);
-}
+int scan_portable(const ScanRow &r, int k0, int k1, int *out) { return scan_scalar(r, k0, k1, out); }
 
 #if SPH3D_X86
 
@@ -154,10 +190,16 @@ __attribute__((target("avx2"))) int row_avx2(const ContinuityStep &s, const Cont
   return n;
 }
 
-template <int CHECK>
-__attribute__((target("avx2"))) int scan_avx2(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
+__attribute__((target("avx2"))) int scan_avx2(const ScanRow &r, int k0, int k1, int *out)
 {
-  return scan_scalar<CHECK>(r, k0, k1, out, inwall);
+  return scan_scalar(r, k0, k1, out);
+}
+
+__attribute__((target("avx2"))) int geometry_avx2(const int *jlist, int jnum, const uint64_t *mask, const double *xa,
+                                                   double xi, double yi, double zi, const PairConstants &kc, int *sj,
+                                                   double *dx, double *dy, double *dz, double *dwr)
+{
+  return geometry_scalar<dwr_avx2>(jlist, jnum, mask, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr);
 }
 
 #define SPH3D_AVX512 __attribute__((target("avx512f,avx512vl")))
@@ -175,6 +217,7 @@ SPH3D_AVX512 static int select_avx512(const ContinuityStep &s, const ContinuityR
   const __m512d xi = _mm512_set1_pd(a.xi), yi = _mm512_set1_pd(a.yi), zi = _mm512_set1_pd(a.zi);
   const __m512d cut2 = _mm512_set1_pd(s.kc->cut2), zero = _mm512_setzero_pd();
   int n = 0;
+  for (int w = 0; w < (a.jnum + 63) / 64; w++) a.mask[w] = 0;
   for (int jj = 0; jj < a.jnum; jj += 8) {
     const __mmask8 live = live_mask(a.jnum - jj);
     const __m256i j = _mm256_maskz_loadu_epi32(live, a.jlist + jj);
@@ -185,6 +228,7 @@ SPH3D_AVX512 static int select_avx512(const ContinuityStep &s, const ContinuityR
     const __m512d d2 =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, d2, cut2, _CMP_LT_OQ);
+    a.mask[jj >> 6] |= (uint64_t) keep << (jj & 63);
     _mm256_mask_compressstoreu_epi32(a.sj + n, keep, j);
     _mm512_mask_compressstoreu_pd(bdx + n, keep, dx);
     _mm512_mask_compressstoreu_pd(bdy + n, keep, dy);
@@ -201,14 +245,38 @@ template <int DD> SPH3D_AVX512 int row_avx512(const ContinuityStep &s, const Con
   return n;
 }
 
+// the force loop's geometry: the marked entries of 8 at a time compressed, then gathered
+SPH3D_AVX512 int geometry_avx512(const int *jlist, int jnum, const uint64_t *mask, const double *xa, double xi,
+                                 double yi, double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
+                                 double *dz, double *dwr)
+{
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj += 8) {
+    const __mmask8 keep = (__mmask8) (mask[jj >> 6] >> (jj & 63));
+    _mm256_mask_compressstoreu_epi32(sj + n, keep, _mm256_maskz_loadu_epi32(live_mask(jnum - jj), jlist + jj));
+    n += __builtin_popcount((unsigned) keep);
+  }
+  const __m512d vxi = _mm512_set1_pd(xi), vyi = _mm512_set1_pd(yi), vzi = _mm512_set1_pd(zi);
+  for (int k = 0; k < n; k += 8) {
+    const __mmask8 live = live_mask(n - k);
+    const __m256i j = _mm256_maskz_loadu_epi32(live, sj + k);
+    const __m256i j3 = _mm256_add_epi32(j, _mm256_add_epi32(j, j));
+    const __m512d zero = _mm512_setzero_pd();
+    _mm512_mask_storeu_pd(dx + k, live, _mm512_sub_pd(vxi, _mm512_mask_i32gather_pd(zero, live, j3, xa, 8)));
+    _mm512_mask_storeu_pd(dy + k, live, _mm512_sub_pd(vyi, _mm512_mask_i32gather_pd(zero, live, j3, xa + 1, 8)));
+    _mm512_mask_storeu_pd(dz + k, live, _mm512_sub_pd(vzi, _mm512_mask_i32gather_pd(zero, live, j3, xa + 2, 8)));
+  }
+  dwr_avx512(n, dx, dy, dz, dwr, kc);
+  return n;
+}
+
 // the build's candidate test, 8 candidates a vector
-template <int CHECK> SPH3D_AVX512 int scan_avx512(const ScanRow &r, int k0, int k1, int *out, bool &inwall)
+SPH3D_AVX512 int scan_avx512(const ScanRow &r, int k0, int k1, int *out)
 {
   const __m512d xi = _mm512_set1_pd(r.xi), yi = _mm512_set1_pd(r.yi), zi = _mm512_set1_pd(r.zi);
   const __m512d rl2 = _mm512_set1_pd(r.rl2), zero = _mm512_setzero_pd();
   const __m256i vi = _mm256_set1_epi32(r.i), vnlocal = _mm256_set1_epi32(r.nlocal), izero = _mm256_setzero_si256();
   int end = 0;
-  __mmask8 near = 0;
   for (int k = k0; k < k1; k += 8) {
     const __mmask8 live = live_mask(k1 - k);
     const __m512d dx = _mm512_sub_pd(xi, _mm512_maskz_loadu_pd(live, r.bx + k));
@@ -216,8 +284,9 @@ template <int CHECK> SPH3D_AVX512 int scan_avx512(const ScanRow &r, int k0, int 
     const __m512d dz = _mm512_sub_pd(zi, _mm512_maskz_loadu_pd(live, r.bz + k));
     const __m512d d2 =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-    const __m256i j = _mm256_maskz_loadu_epi32(live, r.atom + k);
-    const __mmask8 fluid = _mm256_mask_cmpneq_epi32_mask(live, _mm256_maskz_loadu_epi32(live, r.fluid + k), izero);
+    const __m256i raw = _mm256_maskz_loadu_epi32(live, r.atom + k);
+    const __mmask8 fluid = _mm256_cmplt_epi32_mask(raw, izero);
+    const __m256i j = _mm256_xor_si256(raw, _mm256_srai_epi32(raw, 31));    // ~raw for a fluid one
     const __mmask8 above = _mm512_cmp_pd_mask(dz, zero, _CMP_LT_OQ) |
         (_mm512_cmp_pd_mask(dz, zero, _CMP_EQ_OQ) &
          (_mm512_cmp_pd_mask(dy, zero, _CMP_LT_OQ) |
@@ -226,11 +295,9 @@ template <int CHECK> SPH3D_AVX512 int scan_avx512(const ScanRow &r, int k0, int 
     const __mmask8 fluid_ok = (owned & _mm256_cmpgt_epi32_mask(j, vi)) | (__mmask8) (~owned & above);
     const __mmask8 keep = live & _mm512_cmp_pd_mask(d2, rl2, _CMP_LE_OQ) & _mm256_cmpneq_epi32_mask(j, vi) &
         ((__mmask8) ~fluid | fluid_ok);
-    if (CHECK) near |= _mm512_mask_cmp_pd_mask(live, d2, _mm512_maskz_loadu_pd(live, r.bn2 + k), _CMP_LT_OQ);
     _mm256_mask_compressstoreu_epi32(out + end, keep, j);
     end += __builtin_popcount((unsigned) keep);
   }
-  inwall |= near != 0;
   return end;
 }
 
@@ -280,14 +347,20 @@ ContinuityRowFn SPH3D::continuity_row(int path, int dd)
   return portable[dd];
 }
 
-ScanRowFn SPH3D::scan_row(int path, int check)
+ForceGeometryFn SPH3D::force_geometry(int path)
 {
-  static const ScanRowFn portable[2] = {&scan_portable<0>, &scan_portable<1>};
 #if SPH3D_X86
-  static const ScanRowFn avx2[2] = {&scan_avx2<0>, &scan_avx2<1>};
-  static const ScanRowFn avx512[2] = {&scan_avx512<0>, &scan_avx512<1>};
-  if (path == SIMD_AVX512) return avx512[check];
-  if (path == SIMD_AVX2) return avx2[check];
+  if (path == SIMD_AVX512) return &geometry_avx512;
+  if (path == SIMD_AVX2) return &geometry_avx2;
 #endif
-  return portable[check];
+  return &geometry_portable;
+}
+
+ScanRowFn SPH3D::scan_row(int path)
+{
+#if SPH3D_X86
+  if (path == SIMD_AVX512) return &scan_avx512;
+  if (path == SIMD_AVX2) return &scan_avx2;
+#endif
+  return &scan_portable;
 }

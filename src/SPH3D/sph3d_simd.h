@@ -21,6 +21,8 @@
 
 #include "sph3d_pair_terms.h"
 
+#include <cstdint>
+
 namespace SPH3D {
 
 enum SimdPath { SIMD_PORTABLE = 0, SIMD_AVX2 = 1, SIMD_AVX512 = 2 };
@@ -30,9 +32,10 @@ const char *simd_name(int path);  // "portable", "avx2", "avx512"
 int simd_parse(const char *);     // the path of a name ("auto": simd_best()), -1 if none
 
 /* the continuity loop (Eq. 7) over one fluid particle's entries of the own
-   half list: the entries within the support (into sj, with W'(r)/r into
-   dwr, for the force loop), their rates into drho[j], the particle's own
-   sum returned. buf holds at least 11 jnum doubles. */
+   half list: which entries lie within the support (a bit each in mask, for
+   the force loop; the words are zeroed here), their rates into drho[j], the
+   particle's own sum returned. buf holds at least 12 jnum doubles, sj jnum
+   ints. */
 struct ContinuityStep {    // the same for every particle of a step
   const double *xa, *va, *mass, *rho, *irho, *kk, *g;
   const int *type;
@@ -44,27 +47,51 @@ struct ContinuityRow {    // one particle a
   int jnum;
   double xi, yi, zi, vxi, vyi, vzi, mi, rhoi, iri, ki;
   const double *dd_i;    // 2 delta h cbar per type of b (0 unless both fluid)
-  int *sj;               // out: the entries within the support
-  double *dwr;           // out: their W'(r)/r
+  uint64_t *mask;        // out: (jnum + 63) / 64 words, bit jj for entry jj within the support
+  int *sj;               // scratch: the entries within the support
   double *buf;
 };
 // returns the number of entries within the support; drhoi: a's own rate
 typedef int (*ContinuityRowFn)(const ContinuityStep &, const ContinuityRow &, double &drhoi);
 ContinuityRowFn continuity_row(int path, int dd);
 
+/* the geometry of one fluid particle's pairs for the force loop (Eq. 8): the
+   entries marked in mask (by the continuity loop of the step) into sj, with
+   r_ab into dx, dy, dz and W'(r)/r into dwr (each with room for jnum);
+   returns their number. The same W'(r)/r, bit for bit, as the continuity
+   loop's (recomputed: storing it took 8 B a pair). */
+typedef int (*ForceGeometryFn)(const int *jlist, int jnum, const uint64_t *mask, const double *xa, double xi,
+                               double yi, double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
+                               double *dz, double *dwr);
+ForceGeometryFn force_geometry(int path);
+
 /* one row of cells of the own list's build: the candidates k0..k1-1 of the
-   binned particles (SoA: bx, by, bz, bn2 the intrusion distance^2 of the
-   candidate's type, atom its index, fluid 1 for a fluid one) tested against
-   particle i; the kept ones' indices go to out (room for k1 - k0), their
-   number is returned; inwall set when a candidate is closer than its bn2 */
+   binned particles (SoA: bx, by, bz, atom its index, ~index for a fluid one)
+   tested against fluid particle i; the kept ones' indices go to out (room for
+   k1 - k0), their number is returned. Fluid j is kept when owned and j > i,
+   or a ghost above i (dz < 0, then dy, then dx); boundary j always (within
+   rl). */
 struct ScanRow {
-  const double *bx, *by, *bz, *bn2;
-  const int *atom, *fluid;
+  const double *bx, *by, *bz;
+  const int *atom;
   double xi, yi, zi, rl2;
   int i, nlocal;
 };
-typedef int (*ScanRowFn)(const ScanRow &, int k0, int k1, int *out, bool &inwall);
-ScanRowFn scan_row(int path, int check);
+// one candidate, without branches: writes its index to out[0], returns 1 if kept
+static inline int scan_candidate(const ScanRow &r, int k, int *out, int)
+{
+  const double dx = r.xi - r.bx[k], dy = r.yi - r.by[k], dz = r.zi - r.bz[k];
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  const int raw = r.atom[k];
+  const bool fluid = raw < 0;
+  const int j = raw ^ (raw >> 31);    // ~raw for a fluid one
+  const bool above = (dz < 0.0) | ((dz == 0.0) & ((dy < 0.0) | ((dy == 0.0) & (dx <= 0.0))));
+  const bool fluid_ok = (j < r.nlocal) ? (j > r.i) : above;
+  out[0] = j;
+  return (d2 <= r.rl2) & (j != r.i) & (!fluid | fluid_ok);
+}
+typedef int (*ScanRowFn)(const ScanRow &, int k0, int k1, int *out);
+ScanRowFn scan_row(int path);
 
 }    // namespace SPH3D
 
