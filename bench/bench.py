@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from bench_common import HERE, ROOT, SIZES, finish, header, parse_loop, peer, plt, run_lmp, state, write  # noqa: E402
+from bench_common import DAMBREAK, HERE, ROOT, SIZES, finish, header, parse_loop, peer, plt, run_lmp, state, write  # noqa: E402
 from bench_accuracy import part_dambreak, part_hillpaper, part_papercase, part_poiseuille  # noqa: E402
 
 
@@ -62,6 +62,8 @@ def window(code, st, wd, steps, nprocs=1, balance="none", **extra):
             r["pips_per_core"] = (r["pips_per_step"] * r["steps"] / r["loop_s"] / r["ranks"]
                                   if r["loop_s"] > 0 else None)
         r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
+        if "c_pc[6]" in cols:    # the vector path of the hot loops (sph3d_simd.h)
+            r["simd_path"] = ("portable", "avx2", "avx512")[int(round(a[-1, cols.index("c_pc[6]")]))]
     elif rows and cols and "Time" in cols:
         a = np.array(rows)
         r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
@@ -220,9 +222,19 @@ def part_memory(cfg, work, out):
         a, b = r[names[0]], r[names[1]]
         r["marginal_bytes_per_particle"] = (1024.0 * (b["maxrss_kib"] - a["maxrss_kib"]) /
                                             (b["particles"] - a["particles"]))
+    # the peak over a run, not 5 steps (issue 14): SPH3D's dam break at the paper's resolution from t = 0 on 1
+    # rank, through the collapse and the impact on the box (the list's entries change as the water spreads)
+    dr = cfg["resolutions"][names[1]]
+    log, rss, wall = run_lmp(DAMBREAK, work / "memory_run", {"dr": dr, "tend": cfg["memory_run_tend"],
+                                                             "snapshots": "no"}, nprocs=1)
+    lp = parse_loop(log)
+    run = {"dr": dr, "tend": cfg["memory_run_tend"], "ranks": 1, "particles": lp["atoms"], "maxrss_kib": rss,
+           "bytes_per_particle": 1024.0 * rss / lp["atoms"], "wall_s": wall}
     return write(out, "memory", {"what": "peak resident memory of lmp (1 rank, 5 steps of the dam-break window), "
                                          "whole process (LAMMPS, Python, MPI libraries included) and the marginal "
-                                         "cost of a particle between the two resolutions", "codes": rows})
+                                         "cost of a particle between the two resolutions; run: the peak over "
+                                         "the paper-resolution dam break from t = 0 on 1 rank",
+                                 "codes": rows, "run": run})
 
 
 # ---------------------------------------------------------------------------
@@ -261,6 +273,18 @@ def part_summary(cfg, work, out):
             lines.append("| peak memory %s | %s; marginal %.0f B/particle |" % (code, "; ".join(
                 "%s %.0f MiB = %.2f KiB/particle" % (k, v["maxrss_kib"] / 1024.0, v["kib_per_particle"])
                 for k, v in r.items() if isinstance(v, dict)), r["marginal_bytes_per_particle"]))
+        if me.get("run"):
+            r = me["run"]
+            lines.append("| peak memory sph3d over a run (dam break dr %.4g m, %d particles, 0-%g s, 1 rank) | "
+                         "%.1f MiB = **%.0f B/particle** |" % (r["dr"], r["particles"], r["tend"],
+                                                                r["maxrss_kib"] / 1024.0, r["bytes_per_particle"]))
+    tp = load("throughput")
+    if tp:
+        for name, rr in tp["runs"].items():
+            for label, w in rr["windows"].items():
+                if w.get("pips_per_core"):
+                    lines.append("| interactions as DualSPHysics counts them, dam break %s, %s | %.3g per s and core "
+                                 "(path %s) |" % (name, label, w["pips_per_core"], w.get("simd_path", "?")))
     sk = load("skin")
     if sk:
         lines.append("| skin (h) | %s; best %.2g |" % (", ".join("%.2g: %.1f ms" % (r["skin_h"], r["step_ms"])

@@ -24,8 +24,9 @@ SIZES = {
         "resolutions": {"default": 0.04, "paper": 0.55 / 30},
         "state_t": 0.2,                      # the windows start here: the column is collapsing
         "window_steps": {"default": 200, "paper": 60},
-        "peer_rounds": 2, "peer_steps": 200,
+        "peer_rounds": 3, "peer_steps": 200,
         "skins": [0.15, 0.3, 0.5, 0.8],
+        "memory_run_tend": 1.0,             # the 1-rank run whose peak memory is the per-particle figure
         "scaling": "paper", "scaling_steps": 60,
         "channel_N": [8, 12, 16, 24], "channel_nu": 0.1, "channel_tend": 32.0,
         "dambreak_dr": [0.08, 0.06, 0.05, 0.04], "dambreak_tend": 6.0,
@@ -40,6 +41,7 @@ SIZES = {
         "window_steps": {"default": 20, "paper": 20},
         "peer_rounds": 1, "peer_steps": 20,
         "skins": [0.3, 0.5],
+        "memory_run_tend": 0.01,
         "scaling": "paper", "scaling_steps": 20,
         "channel_N": [6, 8, 10], "channel_nu": 0.1, "channel_tend": 0.5,
         "dambreak_dr": [0.08, 0.07, 0.06], "dambreak_tend": 0.1,

@@ -13,7 +13,7 @@ hdr=$(bash "$root/tools/setup.sh")
 state="$root/out/bench/full/state_default/sph3d.data"
 [ -f "$state" ] || { echo "history: no state; run bench/bench.py states" >&2; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-commits="07e2e8e 00c3014 7d3c385 2388cf8 98a4893"
+commits="07e2e8e 00c3014 7d3c385 2388cf8 98a4893 7b51a06 c380b4b b489f24"
 work="$root/out/history"
 mkdir -p "$work"
 for c in $commits; do

@@ -89,9 +89,18 @@ def loop(log):
         timers["Other"] = float(mm.group(1))
     tables = thermo_tables(t[:at])
     cols, rows = tables[-1] if tables else (None, np.zeros((0, 0)))
+    # the per-rank particle counts of the run's end (ave, max, min over ranks)
+    counts = {}
+    for name in ("Nlocal", "Nghost"):
+        mm = re.search(r"^%s:\s*(\S+) ave\s+(\S+) max\s+(\S+) min" % name, tail, re.M)
+        if mm:
+            counts[name.lower()] = {"ave": float(mm.group(1)), "max": float(mm.group(2)), "min": float(mm.group(3))}
+    mm = re.search(r"^Comm\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", tail, re.M)
+    if mm:
+        counts["comm_s"] = {"min": float(mm.group(1)), "avg": float(mm.group(2)), "max": float(mm.group(3))}
     nb = re.findall(r"Total # of neighbors = (\d+)", t)
     builds = re.findall(r"Neighbor list builds = (\d+)", t)
     return {"loop_s": float(secs), "ranks": int(ranks), "steps": int(steps), "atoms": int(atoms),
-            "timers": timers, "thermo_cols": cols, "thermo": rows.tolist(),
+            "timers": timers, "thermo_cols": cols, "thermo": rows.tolist(), "per_rank": counts,
             "lammps_neighbors": int(nb[-1]) if nb else None,
             "lammps_builds": int(builds[-1]) if builds else None}

@@ -9,6 +9,7 @@
      pair_sph3d_force.cpp       Eq. (2) per particle, Eq. (8), the table of force loops
      sph3d_pair_terms.h         the terms of one pair (W'(r)/r, Eq. 7, Eq. 8)
      sph3d_half_list.*          SPH3D's own fluid-centred half list
+     sph3d_simd.*               the hot inner loops on the vector path picked at run time
 
    One time step with fix sph3d/euler (LAMMPS's Verlet order), the contract
    between the integrator and this pair:

@@ -114,7 +114,7 @@ void PairSPH3D::compute(int eflag, int vflag)
   pvector[2] = (double) half.builds;
   pvector[3] = half.seconds;
   pvector[4] = (double) npips;
-  pvector[5] = (double) simd_path;
+  pvector[5] = (double) simd_path / comm->nprocs;    // compute pair sums over ranks: their mean path
 }
 
 /* ----------------------------------------------------------------------
