@@ -1,6 +1,8 @@
 /* SPH3D: the hot inner loops in their portable, AVX2 and AVX-512 builds (see
-   sph3d_simd.h). The loops' bodies are written once, as templates inlined
-   into one function per path; only the AVX-512 selections are intrinsics.
+   sph3d_simd.h). The loops' bodies are written once (templates inlined into
+   one function per path; the vectorised arithmetic as macro bodies of a
+   noinline function per path, whose restrict parameters let GCC vectorise
+   it); only the AVX-512 selections and gathers are intrinsics.
    Compiled with -ffp-contract=off (CMakeLists.txt): every path performs the
    same IEEE operations on each pair in the same order. */
 
@@ -24,8 +26,7 @@ namespace {
 
 /* ----------------------------------------------------------------------
    Eq. (7) (and the density diffusion) of n pairs from buffers: the rates of a
-   and of each b into dri, drj (restrict: GCC vectorises
-   it only so)
+   and of each b into dri, drj (restrict: GCC vectorises it only so)
 ------------------------------------------------------------------------- */
 
 #define SPH3D_CONTINUITY_PAIRS_ARGS                                                                            \
