@@ -233,9 +233,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
   constexpr bool third_law = (LIST == HALF_NEWTON_ON || LIST == OWN_SUPPORT);
   bigint np = 0, nghost = 0;    // pairs, and (newton off) those with a ghost
   const ForceGeometryFn geometry = force_geometry(simd_path);
-  int maxnum = 0;    // OWN_SUPPORT: buffers for one particle's pairs
-  if (LIST == OWN_SUPPORT)
-    for (int ii = 0; ii < L.inum; ii++) maxnum = std::max(maxnum, L.numneigh[L.ilist[ii]]);
+  const int maxnum = (LIST == OWN_SUPPORT) ? half.max_entries() : 0;    // buffers for one particle's pairs
   if ((int) cbuf.size() < 4 * maxnum) cbuf.resize(4 * maxnum);
   if ((int) sbuf.size() < maxnum) sbuf.resize(maxnum);
   int *const gj = sbuf.data();

@@ -33,6 +33,7 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
 {
   size_t total = 0;
   ilist.clear();
+  maxnum = 0;
   // the candidate test of a row of cells, on the vector path of the build (sph3d_simd.h)
   ScanRow scan = {bin_x.data(), bin_y.data(), bin_z.data(), bin_atom.data(), 0.0, 0.0, 0.0, rl2, 0, nlocal};
   const ScanRowFn row = scan_row(simd);
@@ -69,6 +70,7 @@ size_t FluidHalfList::scan_cells(const double *const *x, const int *type, int nl
     for (size_t r = 0; r < ks.size(); r += 2) n += row(scan, ks[r], ks[r + 1], out + n);
     firstneigh[i] = out;
     numneigh[i] = n;
+    maxnum = std::max(maxnum, n);
     used += n;
     total += n;
   }
@@ -110,6 +112,7 @@ void FluidHalfList::build(const double *const *x, const int *type, int nlocal, i
   firstneigh.assign(nlocal, nullptr);
   ilist.clear();
   nentries = 0;
+  maxnum = 0;
   intruder = intruder_j = same_i = same_j = -1;
   if (nall == 0) return;
 

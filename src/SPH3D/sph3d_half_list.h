@@ -46,6 +46,7 @@ class FluidHalfList {
     return {(int) ilist.size(), ilist.data(), numneigh.data(), firstneigh.data()};
   }
   size_t entries() const { return nentries; }    // entries of the last build
+  int max_entries() const { return maxnum; }     // the most entries of one particle in it
   int simd = 0;    // the path of the candidate test (sph3d_simd.h: SimdPath)
   LAMMPS_NS::bigint builds = 0;    // builds so far, and the seconds they took
   double seconds = 0.0;
@@ -63,6 +64,7 @@ class FluidHalfList {
   int ncells[3] = {1, 1, 1};
   int coord(double v, int d) const { return std::min((int) ((v - cell_lo[d]) * inv_cell), ncells[d] - 1); }
   size_t nentries = 0;
+  int maxnum = 0;
   size_t scan_cells(const double *const *x, const int *type, int nlocal, const std::vector<int> &rows, double rl2,
                     const std::vector<char> &fluid);
   void find_intruder(const double *const *x, const int *type, const std::vector<char> &fluid,
