@@ -174,7 +174,7 @@ int geometry_portable(const int *jlist, int jnum, const uint64_t *mask, const do
 SPH3D_INLINE int scan_scalar(const ScanRow &r, int k0, int k1, int *__restrict out)
 {
   int end = 0;
-  for (int k = k0; k < k1; k++) end += scan_candidate(r, k, out + end, 0);
+  for (int k = k0; k < k1; k++) end += scan_candidate(r, k, out + end);
   return end;
 }
 

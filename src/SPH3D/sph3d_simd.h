@@ -78,7 +78,7 @@ struct ScanRow {
   int i, nlocal;
 };
 // one candidate, without branches: writes its index to out[0], returns 1 if kept
-static inline int scan_candidate(const ScanRow &r, int k, int *out, int)
+static inline int scan_candidate(const ScanRow &r, int k, int *out)
 {
   const double dx = r.xi - r.bx[k], dy = r.yi - r.by[k], dz = r.zi - r.bz[k];
   const double d2 = dx * dx + dy * dy + dz * dz;
