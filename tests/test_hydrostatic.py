@@ -12,7 +12,14 @@ particle started hydrostatically) for 10 s on 2 ranks.
   2 % of rho0 g d for the whole 10 s (the issue's budget; measured 2026-12-15:
   +0.1 % to +1.7 %, single 0.01-s samples within 2.2 %). With the Molteni form
   the floor read 22 % low at 9.7 s (docs/validation/README.md).
-- Nothing leaves: every fluid particle stays inside the tank's faces."""
+- Nothing leaves: every fluid particle stays inside the tank's faces.
+- fix sph3d/euler's running density extremes (f_ID[1], f_ID[2]) bound every
+  fluid density of the last state, and they are those of water at rest: the
+  largest compression at least the hydrostatic one of the deepest particle,
+  (1 + rho0 g z/B)^(1/7) - 1 at z = d - dr/2 (0.00477), less 1e-4 (its own
+  settling), and at most that plus the water-hammer compression U/c0 of the
+  largest speed the test allows (0.121 / 24.26 = 0.005); the smallest no
+  lower than -0.005 by the same bound (the surface starts at rho0 + 2e-4)."""
 
 import math
 
@@ -26,6 +33,7 @@ D, L, G, RHO0 = 0.3, 0.4, 9.81, 1000.0
 def test_tank_at_rest(tmp_path):
     text = (EXAMPLES / "tank" / "in.tank").read_text().replace(
         "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
+    text += '\nprint "SPH3D_EXTREMES $(f_step[1]:%.12g) $(f_step[2]:%.12g)"\n'
     run_lmp(text, tmp_path, np_=2, vars_={"tend": 10.0})
     a = np.loadtxt(tmp_path / "tank.pressures")     # time, floor, side wall, interior, corner, KE, max speed
     assert a[-1, 0] > 10.0 - 0.011
@@ -45,3 +53,14 @@ def test_tank_at_rest(tmp_path):
         assert np.all((s[c][fl] > 0.0) & (s[c][fl] < L))
     assert np.all(s["z"][fl] > 0.0)
     assert fl.sum() == 20 * 20 * 15  # nothing lost: 20 x 20 columns, 15 layers
+    log = (tmp_path / "log.lammps").read_text()
+    hi, lo = (float(v) for v in log.split("SPH3D_EXTREMES ")[-1].split()[:2])
+    dev = s["c_rho"][fl] / RHO0 - 1.0
+    c0 = 10.0 * math.sqrt(2 * G * D)
+    hydro = (1.0 + 7.0 * G * (D - 0.01) / c0 ** 2) ** (1.0 / 7.0) - 1.0
+    hammer = 0.05 * math.sqrt(2 * G * D) / c0
+    print("running extremes of rho/rho0 - 1: %+.5f %+.5f (last state %+.5f %+.5f; hydrostatic %.5f)"
+          % (hi, lo, dev.max(), dev.min(), hydro))
+    assert hi >= dev.max() and lo <= dev.min()
+    assert hydro - 1e-4 <= hi <= hydro + hammer
+    assert lo >= -hammer

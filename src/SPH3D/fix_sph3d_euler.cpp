@@ -36,7 +36,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dt(0.0), pair(nullptr)
+    Fix(lmp, narg, arg), dt(0.0), pair(nullptr), ext{-HUGE_VAL, HUGE_VAL}, ext_all{0.0, 0.0}, ext_step(-1)
 {
   if (narg != 3)
     error->all(FLERR, "fix sph3d/euler takes no arguments after the group (fix ID group sph3d/euler), got {}",
@@ -45,6 +45,11 @@ FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
   // group may be moved by fix move or fix rigid (moving walls) without LAMMPS warning of a double
   // integration; init() warns itself when another integrator moves the group's fluid particles
   time_integrate = 0;
+  // output: the largest and the smallest rho/rho0 - 1 any fluid particle of the group has had
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -113,7 +118,26 @@ void FixSPH3DEuler::setup_pre_force(int /*vflag*/)
 void FixSPH3DEuler::pre_force(int /*vflag*/)
 {
   pair->continuity();
-  pair->update_density(dt, groupbit);    // Eqs. (7), (13); boundary rho >= rho0
+  pair->update_density(dt, groupbit, ext);    // Eqs. (7), (13); boundary rho >= rho0
+}
+
+/* ----------------------------------------------------------------------
+   [1] the largest, [2] the smallest rho/rho0 - 1 of the group's fluid
+   particles over every step integrated since the fix was defined (0 before
+   the first step); one reduction per step asked
+------------------------------------------------------------------------- */
+
+double FixSPH3DEuler::compute_vector(int n)
+{
+  if (ext_step != update->ntimestep) {
+    const double mine[2] = {ext[0], -ext[1]};
+    double all[2];
+    MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, world);
+    ext_all[0] = std::isfinite(all[0]) ? all[0] : 0.0;
+    ext_all[1] = std::isfinite(all[1]) ? -all[1] : 0.0;
+    ext_step = update->ntimestep;
+  }
+  return ext_all[n];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -17,10 +17,14 @@ class FixSPH3DEuler : public Fix {
   void initial_integrate(int) override;
   void pre_force(int) override;
   void reset_dt() override;
+  double compute_vector(int) override;
 
  protected:
   double dt;
   class PairSPH3D *pair;
+  double ext[2];            // this rank's running largest, smallest rho/rho0 - 1 of the fluid (since the fix was defined)
+  double ext_all[2];        // the ranks' extremes at ext_step
+  bigint ext_step;
   void broken(int i);    // error->one: ends the run
 };
 

@@ -69,7 +69,9 @@ class PairSPH3D : public Pair {
   // boundary particles held at rho >= rho0 unless 'walltension yes', fluid ones
   // at the cavitation pressure with 'cavitation P'; then rho to the ghosts;
   // with 'wallrho extrapolate' the boundary densities then from the fluid's pressure
-  void update_density(double dt, int groupbit);
+  // ext[0], ext[1]: the running largest and smallest rho/rho0 - 1 of the fluid
+  // particles updated (this rank's; the caller keeps them between steps)
+  void update_density(double dt, int groupbit, double *ext);
   // EOS pressure of owned and ghost particles, from the last force computation
   const double *particle_pressure() const { return press; }
   // the scene's gravity (fix gravity's vector, zero without one), after init

@@ -82,7 +82,7 @@ void PairSPH3D::diffusion_state()
    Then the new densities go to the ghosts.
 ------------------------------------------------------------------------- */
 
-void PairSPH3D::update_density(double dt, int groupbit)
+void PairSPH3D::update_density(double dt, int groupbit, double *ext)
 {
   double *const rho = atom->rho;
   const double *const drho = atom->drho;
@@ -90,6 +90,7 @@ void PairSPH3D::update_density(double dt, int groupbit)
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
   int beyond = 0, hard = -1;
+  double dmax = ext[0], dmin = ext[1];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int t = type[i];
@@ -98,7 +99,14 @@ void PairSPH3D::update_density(double dt, int groupbit)
     rho[i] = r;
     beyond |= (r < warn_lo[t]) | (r > warn_hi[t]);
     if (((r < hard_lo[t]) | (r > hard_hi[t])) && hard < 0) hard = i;
+    if (fluid_type[t]) {
+      const double d = r * eos[t].inv_rho0 - 1.0;
+      dmax = d > dmax ? d : dmax;
+      dmin = d < dmin ? d : dmin;
+    }
   }
+  ext[0] = dmax;
+  ext[1] = dmin;
   if (hard >= 0) density_beyond_bound(hard);
   if (!warned_density) {    // one reduction a step until the warning is given
     int any = 0;
