@@ -164,6 +164,9 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
     out["checks"] = {"fluid_count_min": int(chk[:, 1].min()), "fluid_count_max": int(chk[:, 1].max()),
                      "inside_walls_max": int(chk[:, 2].max()), "above_roof_max": int(chk[:, 3].max()),
                      "hanging_reservoir_max": int(chk[:, 4].max()),
+                     # fix sph3d/euler's running extremes of rho/rho0 - 1 over every step (the last line: the run's)
+                     "rho_dev_max": float(chk[-1, 5]) if chk.shape[1] > 5 else None,
+                     "rho_dev_min": float(chk[-1, 6]) if chk.shape[1] > 6 else None,
                      "hanging_on_walls": [{"step": s_, "count": c_} for s_, c_ in hang],
                      "nan": bool(not np.all(np.isfinite(hts[:, 1:])) or not np.all(np.isfinite(prs[:, 1:])))}
     out["files"] = {"heights": str(wd / "dambreak.heights"), "heights_top": str(wd / "dambreak.heights_top"),
