@@ -19,7 +19,10 @@ averaged; chosen before any run):
   against U_b;
 - steady_change: the change of the station profiles between the means of the
   first and the second half of the last tenth (RMS over a station's bins,
-  largest over the stations), in U_b; steady_change_frames: the largest bin
+  largest over the stations), in U_b; steady_noise_floor: what that measure
+  reads for a flow that does not change, from the frames' scatter (the frames:
+  the tail dump's, every taildt, where the size has one; else every outdt);
+  steady_change_frames: the largest bin
   change between the tenth's first and last single frames (the first
   definition: one frame carries the particle noise);
 - field: the last tenth's mean u/U_b binned in (x, z) by dr (the picture's
@@ -43,9 +46,12 @@ SIZES = {
     # quick: a smoke run of make test (the flow is not yet steady at 300 s);
     # default: dr = 2 mm (H/14), 1,500 s (about two viscous times H^2/nu... 1.9);
     # paper: dr = 1 mm, 16 mm span, 700 s (the paper's 50,000 iterations at its step)
-    "quick": {"dr": 0.0035, "rows": 4, "tend": 300.0, "outdt": 10.0},
-    "default": {"dr": 0.002, "rows": 4, "tend": 1500.0, "outdt": 25.0},
-    "paper": {"dr": 0.001, "rows": 16, "tend": 700.0, "outdt": 10.0},
+    # taildt: the last tenth sampled every taildt (in.hill's tail dump) for its
+    # averages; 2 s is about the time the bulk takes to move one 2-mm spacing,
+    # so consecutive frames carry mostly fresh particle noise
+    "quick": {"dr": 0.0035, "rows": 4, "tend": 300.0, "outdt": 10.0, "taildt": 5.0},
+    "default": {"dr": 0.002, "rows": 4, "tend": 1500.0, "outdt": 25.0, "taildt": 2.0},
+    "paper": {"dr": 0.001, "rows": 16, "tend": 700.0, "outdt": 10.0, "taildt": 1.0},
 }
 
 
@@ -96,6 +102,38 @@ def station_profiles(frames, dr, span):
         spread = np.nanstd(np.where(rowcnt > 0, rm, np.nan), axis=1)[ok]
         out[s] = ((np.arange(nb)[ok] + 0.5) * dr / H, mean, spread)
     return out
+
+
+def steady_noise_floor(frames, nh, dr):
+    """What steady_change would read for a flow that does not change at all:
+    from the scatter of each station bin's mean over the single frames (s^2,
+    the sample variance across frames), the RMS difference of the two halves'
+    means is sqrt(s^2 (1/nh + 1/(n - nh))) if the frames are independent
+    (consecutive frames that share noise make the true floor higher); RMS over
+    a station's bins, largest over the stations, in U_b. None with < 4 frames."""
+    n = len(frames)
+    if n < 4:
+        return None
+    worst = 0.0
+    for s in STATIONS:
+        xs = s * H
+        zw = float(geometry.hill_floor(xs))
+        nb = int(np.ceil((geometry.HILL_TOP - zw) / dr))
+        per = np.full((n, nb), np.nan)
+        for j, (_, a) in enumerate(frames):
+            dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
+            m = np.abs(dx) < dr
+            k = np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+            sums = np.bincount(k, weights=a[m, 4], minlength=nb)
+            cnt = np.bincount(k, minlength=nb)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                per[j] = np.where(cnt > 0, sums / cnt / UB, np.nan)
+        ok = np.all(np.isfinite(per), axis=0)
+        if not ok.any():
+            continue
+        var = np.var(per[:, ok], axis=0, ddof=1)
+        worst = max(worst, float(np.sqrt(np.mean(var * (1.0 / nh + 1.0 / (n - nh))))))
+    return worst
 
 
 def velocity_field(frames, dr):
@@ -153,8 +191,9 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     span = float(extra.pop("span", cfg["rows"] * dr))
     tend = float(extra.pop("tend", cfg["tend"]))
     outdt = float(extra.pop("outdt", cfg["outdt"]))
+    taildt = float(extra.pop("taildt", cfg["taildt"]))
     wd = Path(workdir) / ("hill_%s" % size)
-    variables = {"dr": dr, "span": span, "tend": tend, "outdt": outdt}
+    variables = {"dr": dr, "span": span, "tend": tend, "outdt": outdt, "taildt": taildt}
     variables.update(extra)
     res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=tend, variables=variables)
     frames = read_frames(wd / "hill.dump")
@@ -163,6 +202,13 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     # the dump and the flow file are written at the same sample times (fix sph3d/sample, outdt)
     times = flow[:len(frames), 0]
     last = [f for f, t in zip(frames, times) if t >= 0.9 * t_end - 1e-9]
+    if taildt > 0:
+        # the dense tail (in.hill's tail dump, from 0.9 tend every taildt) replaces the outdt frames
+        tail_times = np.loadtxt(wd / "hill.tail", ndmin=2)[:, 0]
+        # the dump also wrote the run's first step (LAMMPS writes step 0 of a dump's schedule): the
+        # sample times are its last frames
+        tail = read_frames(wd / "hill.tail.dump")[-len(tail_times):]
+        last = [f for f, t in zip(tail, tail_times) if t >= 0.9 * t_end - 1e-9]
     ref, rprof = reference()
     prof = station_profiles(last, dr, span)
     stations = []
@@ -190,6 +236,7 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     # last frame (what was reported first; one frame carries the particle noise)
     nh = max(1, len(last) // 2)
     steady = max(c[1] for c in change(station_profiles(last[:nh], dr, span), station_profiles(last[nh:], dr, span)))
+    noise = steady_noise_floor(last, nh, dr)
     steady_frames = max(c[0] for c in change(station_profiles(last[:1], dr, span), station_profiles(last[-1:], dr, span)))
     field = velocity_field(last, dr)
     half = flow[:, 0] >= 0.5 * t_end
@@ -209,6 +256,7 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
            "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
            "crest_bulk_over_Ub": crest, "steady_change": steady, "steady_change_frames": steady_frames,
+           "steady_noise_floor": noise,
            "station_rms_mean_over_Ub": float(np.mean([st["rms_over_Ub"] for st in stations])),
            "station_rms_max_over_Ub": float(max(st["rms_over_Ub"] for st in stations)),
            "field": field,
