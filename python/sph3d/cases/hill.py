@@ -196,6 +196,15 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     variables = {"dr": dr, "span": span, "tend": tend, "outdt": outdt, "taildt": taildt}
     variables.update(extra)
     res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=tend, variables=variables)
+    return analyse_hill(wd, size, variables, nprocs, res["steps"], res["wall_s"], res["log"])
+
+
+def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
+    """The figures of a finished run of in.hill in wd (run with the deck
+    variables `variables`: dr, span, outdt, taildt and any others)."""
+    wd = Path(wd)
+    dr, span = float(variables["dr"]), float(variables["span"])
+    taildt = float(variables.get("taildt", 0.0))
     frames = read_frames(wd / "hill.dump")
     flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
     t_end = flow[-1, 0]
@@ -250,7 +259,7 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     crest = float(np.mean(qs)) * dr * dr * dz / (2 * dr * span * (geometry.HILL_TOP - H)) / UB
     natoms = len(frames[0][1])
     out = {"case": "hill", "size": size, "dr": dr, "span": span, "particles": None, "fluid_particles": natoms,
-           "steps": res["steps"], "ranks": nprocs, "wall_s": res["wall_s"], "tend": float(t_end),
+           "steps": steps, "ranks": nprocs, "wall_s": wall_s, "tend": float(t_end),
            "options": variables, "stations": stations,
            "separation_xH": sep, "reattachment_xH": reat,
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
@@ -266,7 +275,7 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
                          "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub")},
            "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
            "averaged_frames": len(last)}
-    m = re.search(r"^\s+(\d+) atoms$", Path(res["log"]).read_text(), re.M)
+    m = re.search(r"^\s+(\d+) atoms$", Path(log).read_text(), re.M)
     out["particles"] = int(m.group(1)) if m else None
     return out
 
