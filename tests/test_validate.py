@@ -74,7 +74,14 @@ def test_validate_dambreak_quick(tmp_path):
     Front arrival at H2 (wetted length above 2 cm): measured 0.368 s; the coarse
     front is one particle thick, so it is late (0.54 s at dr = 8 cm,
     2026-12-14) -- the bound 0.25 s only catches a broken front (no arrival, or
-    one through a wall). The summary has every probe's figures under its name."""
+    one through a wall). The summary has every probe's figures under its name.
+    The run's density extremes (fix sph3d/euler, in the checks file): the
+    largest compression at least the reservoir floor's hydrostatic one,
+    (1 + 7 g (0.55 m - dr/2)/c0^2)^(1/7) - 1 = 0.0046 (c0 = 10 sqrt(2 g 0.55),
+    Eq. 2 inverted), and no more than the impact's
+    water hammer at twice the free-fall speed, 2 sqrt(2 g 0.55)/c0 = 0.2 (a jet
+    off the box is faster than the front); the expansion within the cavitation
+    floor's -0.137 (863 kg/m^3 at -9.9e4 Pa)."""
     res, _ = validate("dambreak", tmp_path, "--np", "2")
     c = res["checks"]
     assert res["tend"] >= 1.2 - 1e-9
@@ -102,6 +109,9 @@ def test_validate_dambreak_quick(tmp_path):
     assert Path(res["files"]["pressures"]).read_text().splitlines()[1].split()[1:] == \
         ["time"] + ["c_press[%d]" % k for k in range(1, 9)]
     assert len(res["files"]["snapshots"]) >= 2
+    hydro = (1 + 7 * 9.81 * (0.55 - 0.04) / (10 * (2 * 9.81 * 0.55) ** 0.5) ** 2) ** (1 / 7) - 1
+    assert hydro <= c["rho_dev_max"] <= 0.2
+    assert -0.137 - 1e-3 <= c["rho_dev_min"] < 0.0
 
 
 @pytest.mark.parametrize("case", ["floating", "sloshing", "wavemaker"])
