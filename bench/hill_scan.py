@@ -22,25 +22,31 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d.cases.hill import plot_hill, validate_hill  # noqa: E402
+from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
 RUNS = {
+    # (taildt 0: the runs before the tail dump, averaging the last tenth's frames every outdt = 25 s)
     # without density diffusion (the deck's default until 2026-12-16)
-    "dr 3.5 mm, K 20": {"dr": 0.0035, "ddiff": 0.0},
-    "dr 2.52 mm, K 20": {"dr": 0.00252, "ddiff": 0.0},    # 100 spacings over the period (2.5 mm divides not 252 mm)
-    "dr 2 mm, K 20": {"dr": 0.002, "ddiff": 0.0},
-    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice", "ddiff": 0.0},
-    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris", "ddiff": 0.0},
+    "dr 3.5 mm, K 20": {"dr": 0.0035, "ddiff": 0.0, "taildt": 0.0},
+    "dr 2.52 mm, K 20": {"dr": 0.00252, "ddiff": 0.0, "taildt": 0.0},    # 100 spacings over the period
+    "dr 2 mm, K 20": {"dr": 0.002, "ddiff": 0.0, "taildt": 0.0},
+    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice", "ddiff": 0.0, "taildt": 0.0},
+    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris", "ddiff": 0.0, "taildt": 0.0},
     # issue 11: density diffusion (Molteni form: no gravity in the hill), the deck's default since 2026-12-16
-    "dr 3.5 mm, K 20, ddiff 0.1": {"dr": 0.0035, "ddiff": 0.1},
-    "dr 2 mm, K 20, ddiff 0.1": {"dr": 0.002, "ddiff": 0.1},
+    "dr 3.5 mm, K 20, ddiff 0.1": {"dr": 0.0035, "ddiff": 0.1, "taildt": 0.0},
+    "dr 2 mm, K 20, ddiff 0.1": {"dr": 0.002, "ddiff": 0.1, "taildt": 0.0},
     # 2026-12-16: the boundary densities from the fluid's pressure (wallrho extrapolate, made for moving
     # walls): no drift of the wall densities from the pressure next to them, which the hill's near-wall
     # velocity was sensitive to (docs/pair_sph3d.md, walltension)
-    "dr 3.5 mm, K 20, ddiff 0.1, wallrho extrapolate": {"dr": 0.0035, "ddiff": 0.1, "pextra": "wallrho extrapolate"},
-    "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2},
-    "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05},
+    "dr 3.5 mm, K 20, ddiff 0.1, wallrho extrapolate": {"dr": 0.0035, "ddiff": 0.1, "pextra": "wallrho extrapolate",
+                                                        "taildt": 0.0},
+    "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2, "taildt": 0.0},
+    "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05, "taildt": 0.0},
+    # 2026-12-16 (session 8): the deck's defaults (ddiff 0.05) with the last tenth sampled every 2 s
+    # (76 frames: the averages and the steady check with their noise floor), at 2 and 1.5 mm
+    "dr 2 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0},
+    "dr 1.5 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0},
 }
 
 
@@ -51,7 +57,7 @@ def slug(name):
 def brief(res):
     return {k: res[k] for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
                                 "options", "separation_xH", "reattachment_xH", "bulk_error", "bulk_error_max",
-                                "crest_bulk_over_Ub", "steady_change", "steady_change_frames",
+                                "crest_bulk_over_Ub", "steady_change", "steady_change_frames", "steady_noise_floor",
                                 "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")} | {
         "stations": [{k: s[k] for k in ("xH", "rms_over_Ub", "max_over_Ub", "span_spread_over_Ub")}
                      for s in res["stations"]]}
@@ -60,15 +66,15 @@ def brief(res):
 def table(rows):
     f = lambda v, p="%.3f": "-" if v is None else p % v  # noqa: E731
     out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) | separation / reattachment (x/H) "
-           "| bulk error | steady change (U_b) |", "|---|---|---|---|---|---|---|---|"]
+           "| bulk error | steady change / its noise floor (U_b) |", "|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
         if "failed" in r:
             out.append("| %s | failed: %s |||||||" % (name, r["failed"]))
             continue
-        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f |" % (
+        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f / %s |" % (
             name, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"],
             f(r["separation_xH"], "%.2f"), f(r["reattachment_xH"], "%.2f"), r["reference"]["separation_xH"],
-            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"]))
+            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"], f(r.get("steady_noise_floor"), "%.4f")))
     return "\n".join(out) + "\n"
 
 
@@ -97,6 +103,8 @@ def main():
     ap.add_argument("--only", nargs="*", default=None)
     ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "hill"))
     ap.add_argument("--workdir", default=str(ROOT / "out" / "hill_scan"))
+    ap.add_argument("--analyse", default=None, help="analyse the runs done before under this folder (the "
+                    "workdir of that scan: <folder>/<run's slug>/hill_default) instead of running them")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -108,7 +116,10 @@ def main():
             continue
         t0 = time.time()
         try:
-            res = validate_hill("default", Path(a.workdir) / slug(name), nprocs=a.np, extra=dict(var))
+            if a.analyse:    # a run done before: its folder a.analyse/<slug>/hill_default
+                res = reanalyse_hill("default", Path(a.analyse) / slug(name), extra=dict(var))
+            else:
+                res = validate_hill("default", Path(a.workdir) / slug(name), nprocs=a.np, extra=dict(var))
         except Exception as e:    # a run that stops is recorded, with the end of its message
             rows[name] = {"failed": str(e)[-300:], "options": var}
             print("%s: failed after %.0f s" % (name, time.time() - t0), flush=True)

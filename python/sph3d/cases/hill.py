@@ -182,9 +182,9 @@ def wall_sign_changes(frames, dr):
     return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB)
 
 
-def validate_hill(size, workdir, nprocs=2, extra=None):
-    """Run the hill deck at a size; extra deck variables may change dr (the span
-    then stays the size's number of rows), span, tend and outdt too."""
+def hill_variables(size, extra=None):
+    """The deck variables of a run at a size: extra may change dr (the span then
+    stays the size's number of rows), span, tend, outdt and taildt too, and add others."""
     cfg = SIZES[size]
     extra = dict(extra or {})
     dr = float(extra.pop("dr", cfg["dr"]))
@@ -192,11 +192,30 @@ def validate_hill(size, workdir, nprocs=2, extra=None):
     tend = float(extra.pop("tend", cfg["tend"]))
     outdt = float(extra.pop("outdt", cfg["outdt"]))
     taildt = float(extra.pop("taildt", cfg["taildt"]))
-    wd = Path(workdir) / ("hill_%s" % size)
     variables = {"dr": dr, "span": span, "tend": tend, "outdt": outdt, "taildt": taildt}
     variables.update(extra)
-    res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=tend, variables=variables)
+    return variables
+
+
+def validate_hill(size, workdir, nprocs=2, extra=None):
+    """Run the hill deck at a size (hill_variables) in workdir/hill_<size> and analyse it."""
+    variables = hill_variables(size, extra)
+    wd = Path(workdir) / ("hill_%s" % size)
+    res = run_deck(EXAMPLES / "hill" / "in.hill", wd, nprocs=nprocs, tend=variables["tend"], variables=variables)
     return analyse_hill(wd, size, variables, nprocs, res["steps"], res["wall_s"], res["log"])
+
+
+def reanalyse_hill(size, workdir, extra=None):
+    """The figures of a run validate_hill(size, workdir, extra=extra) finished
+    before (its folder kept): steps, ranks and run time from its log (LAMMPS's
+    total wall time, which is what the run took less its start-up in Python)."""
+    from .. import lammps_log
+    variables = hill_variables(size, extra)
+    wd = Path(workdir) / ("hill_%s" % size)
+    log = wd / "log.lammps"
+    lp = lammps_log.loop(log)
+    h, m_, s_ = re.search(r"Total wall time: (\d+):(\d+):(\d+)", log.read_text()).groups()
+    return analyse_hill(wd, size, variables, lp["ranks"], lp["steps"], 3600 * int(h) + 60 * int(m_) + int(s_), log)
 
 
 def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
