@@ -146,6 +146,16 @@ CASES = [
     (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt c_nosuch"), "fix sph3d/sample: no compute nosuch"),
     (dict(extra="compute ke all ke/atom\nfix 1 all sph3d/sample 0.1 file out.txt c_ke"),
      "fix sph3d/sample: compute ke has no global scalar or vector"),
+    (dict(extra="fix 1 all sph3d/sample 0.1 file out.txt f_nosuch"), "fix sph3d/sample: no fix nosuch"),
+    (dict(extra="fix n all nve\nfix 1 all sph3d/sample 0.1 file out.txt f_n"),
+     "fix sph3d/sample: fix n has no global scalar or vector"),
+    (dict(extra="fix g all gravity 9.8 vector 0 0 -1\nfix 1 all sph3d/sample 0.1 file out.txt f_g[1]"),
+     "fix sph3d/sample: fix g has no global vector"),
+    (dict(extra="fix e all sph3d/euler\nfix 1 all sph3d/sample 0.1 file out.txt f_e[3]"),
+     "fix sph3d/sample: e has no element 3"),
+    (dict(extra="reset_timestep 1\nfix a all ave/time 3 1 3 c_thermo_temp\n"
+                "fix 1 all sph3d/sample 0.1 file out.txt f_a"),
+     "fix sph3d/sample: fix a gives its values every 3 steps, not at step 1"),
     # the remaining messages of the styles
     (dict(extra="compute p all sph3d/probe pressure 0.5 0.5 0.5 extrapolate"),
      "compute sph3d/probe: 'extrapolate' needs hydrostatic or dynamic"),

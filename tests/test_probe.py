@@ -66,12 +66,19 @@ def test_sample_file(lammps_instance, tmp_path):
     L = lammps_instance
     block(L, 0.05, 1.2, 0.5, extra=f"fix 1 all sph3d/euler\nfix g all gravity {G} vector 0 0 -1\n"
                                    f"timestep 1e-4\nvariable two equal 2.0\n"
-                                   f"fix s all sph3d/sample 0.0007 file {f} c_pr[1] c_pr[4] v_two")
+                                   f"fix s all sph3d/sample 0.0007 file {f} c_pr[1] c_pr[4] v_two f_1[1] f_1")
     L.command("run 30")
     lines = f.read_text().splitlines()
     assert lines[0].startswith("# fix s sph3d/sample") and lines[1].split() == ["#", "time", "c_pr[1]",
-                                                                               "c_pr[4]", "v_two"]
+                                                                               "c_pr[4]", "v_two", "f_1[1]", "f_1"]
     rows = np.array([[float(x) for x in l.split()] for l in lines[2:]])
+    # a fix's vector element, then all of it (fix sph3d/euler: the running largest and smallest rho/rho0 - 1):
+    # the largest never decreasing, the smallest never increasing, to what the fix gives after the run's
+    # last two steps (past the last sample; the file's 10 digits: 1e-9 relative)
+    assert rows.shape[1] == 1 + 3 + 1 + 2 and np.all(rows[:, 4] == rows[:, 5])
+    assert np.all(np.diff(rows[:, 4]) >= 0) and np.all(np.diff(rows[:, 6]) <= 0)
+    assert L.numpy.extract_fix("1", 0, 1, 0) >= rows[-1, 4] * (1 - 1e-9)
+    assert L.numpy.extract_fix("1", 0, 1, 1) <= rows[-1, 6] + 1e-9 * abs(rows[-1, 6])
     # t = 0 (from run 0 and again from run 30: written once), then 0.0007 k up to 30 steps of 1e-4
     assert np.allclose(rows[:, 0], 0.0007 * np.arange(len(rows)), atol=1e-12) and len(rows) == 5
     assert np.all(rows[:, 3] == 2.0)

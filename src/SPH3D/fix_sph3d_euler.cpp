@@ -111,6 +111,7 @@ void FixSPH3DEuler::init()
 void FixSPH3DEuler::setup_pre_force(int /*vflag*/)
 {
   pair->continuity();
+  pair->density_extremes(groupbit, ext);    // the output's extremes include the state a run starts from
 }
 
 /* ---------------------------------------------------------------------- */
@@ -123,8 +124,9 @@ void FixSPH3DEuler::pre_force(int /*vflag*/)
 
 /* ----------------------------------------------------------------------
    [1] the largest, [2] the smallest rho/rho0 - 1 of the group's fluid
-   particles over every step integrated since the fix was defined (0 before
-   the first step); one reduction per step asked
+   particles, over the states each run started from and every step
+   integrated since the fix was defined (0 before the first run); one
+   reduction per step asked
 ------------------------------------------------------------------------- */
 
 double FixSPH3DEuler::compute_vector(int n)

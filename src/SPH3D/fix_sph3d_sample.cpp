@@ -58,10 +58,11 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 3 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'file' needs a name and values");
       filename = arg[iarg + 1];
       iarg += 2;
-      while (iarg < narg && (utils::strmatch(arg[iarg], "^c_") || utils::strmatch(arg[iarg], "^v_")))
+      while (iarg < narg && (utils::strmatch(arg[iarg], "^c_") || utils::strmatch(arg[iarg], "^f_") ||
+                             utils::strmatch(arg[iarg], "^v_")))
         values.emplace_back(arg[iarg++]);
       if (values.empty())
-        error->all(FLERR, "fix sph3d/sample: 'file' needs values (c_ID, c_ID[i] or v_name)");
+        error->all(FLERR, "fix sph3d/sample: 'file' needs values (c_ID, c_ID[i], f_ID, f_ID[i] or v_name)");
     } else if (key == "dump") {
       iarg++;
       while (iarg < narg && strcmp(arg[iarg], "start") != 0 && strcmp(arg[iarg], "thermo") != 0 &&
@@ -116,6 +117,22 @@ void FixSPH3DSample::write_values()
     if (b != std::string::npos) {
       index = utils::inumeric(FLERR, cid.substr(b + 1, cid.size() - b - 2).c_str(), false, lmp);
       cid = cid.substr(0, b);
+    }
+    if (name[0] == 'f') {    // a fix's global scalar or vector, at this step
+      const int ifix = modify->find_fix(cid);
+      if (ifix < 0) error->all(FLERR, "fix sph3d/sample: no fix {}", cid);
+      Fix *f = modify->fix[ifix];
+      if (!f->scalar_flag && !f->vector_flag)
+        error->all(FLERR, "fix sph3d/sample: fix {} has no global scalar or vector", cid);
+      if (update->ntimestep % f->global_freq)
+        error->all(FLERR, "fix sph3d/sample: fix {} gives its values every {} steps, not at step {}", cid,
+                   f->global_freq, update->ntimestep);
+      if (index == 0 && f->scalar_flag) row.push_back(f->compute_scalar());
+      else if (!f->vector_flag) error->all(FLERR, "fix sph3d/sample: fix {} has no global vector", cid);
+      else if (index > f->size_vector) error->all(FLERR, "fix sph3d/sample: {} has no element {}", cid, index);
+      else if (index) row.push_back(f->compute_vector(index - 1));
+      else for (int k = 0; k < f->size_vector; k++) row.push_back(f->compute_vector(k));
+      continue;
     }
     const int ic = modify->find_compute(cid);
     if (ic < 0) error->all(FLERR, "fix sph3d/sample: no compute {}", cid);

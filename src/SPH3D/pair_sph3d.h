@@ -72,6 +72,7 @@ class PairSPH3D : public Pair {
   // ext[0], ext[1]: the running largest and smallest rho/rho0 - 1 of the fluid
   // particles updated (this rank's; the caller keeps them between steps)
   void update_density(double dt, int groupbit, double *ext);
+  void density_extremes(int groupbit, double *ext) const;    // ext widened to the present densities
   // EOS pressure of owned and ghost particles, from the last force computation
   const double *particle_pressure() const { return press; }
   // the scene's gravity (fix gravity's vector, zero without one), after init

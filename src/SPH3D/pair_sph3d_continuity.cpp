@@ -219,6 +219,24 @@ void PairSPH3D::extrapolate_boundary_density(int groupbit)
 }
 
 /* ----------------------------------------------------------------------
+   ext[0], ext[1] widened to this rank's present largest and smallest
+   rho/rho0 - 1 of the group's fluid particles (fix sph3d/euler's output)
+------------------------------------------------------------------------- */
+
+void PairSPH3D::density_extremes(int groupbit, double *ext) const
+{
+  const double *const rho = atom->rho;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !fluid_type[type[i]]) continue;
+    const double d = rho[i] * eos[type[i]].inv_rho0 - 1.0;
+    ext[0] = std::max(ext[0], d);
+    ext[1] = std::min(ext[1], d);
+  }
+}
+
+/* ----------------------------------------------------------------------
    a fluid density beyond densitybound's hard bound H: stop the run and say
    which particle, where and when
 ------------------------------------------------------------------------- */
