@@ -190,7 +190,7 @@ def part_hillpaper(cfg, work, out):
     from sph3d.cases.hill import validate_hill
     v = validate_hill("paper", work, nprocs=min(2, os.cpu_count() or 1))
     keep = {k: v[k] for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
-                              "separation_xH", "reattachment_xH", "bulk_error", "steady_change",
+                              "separation_xH", "reattachment_xH", "bulk_error", "steady_change", "steady_noise_floor",
                               "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")}
     return write(out, "hillpaper", dict(keep, what="the periodic hill of examples/hill at the paper's size, "
                                         "by sph3d.cases.hill.validate_hill, 2 ranks"))
