@@ -160,9 +160,16 @@ def wall_sign_changes(frames, dr):
     nb = int(round(geometry.HILL_L / dr))
     sums = np.zeros(nb)
     cnt = np.zeros(nb)
+    offsets = np.linspace(-1.5 * dr, 1.5 * dr, 13)
     for _, a in frames:
         x = np.mod(a[:, 1], geometry.HILL_L)
-        near = floor.distance(x, a[:, 3]) < 1.5 * dr
+        # only the points that can be within 1.5 dr of the floor get the exact distance: one within it has
+        # its nearest wall point within 1.5 dr in x, so it lies less than 1.5 dr above the floor's highest
+        # point there (sampled every dr/4, plus dr/4 for the floor's rise between samples: its slope is < 1)
+        top = geometry.hill_floor(np.mod(x[:, None] + offsets, geometry.HILL_L)).max(axis=1)
+        cand = np.flatnonzero(a[:, 3] - top < 1.75 * dr)
+        near = np.zeros(len(x), bool)
+        near[cand] = floor.distance(x[cand], a[cand, 3]) < 1.5 * dr
         xn = x[near]
         slope = np.gradient(geometry.hill_floor(np.r_[xn - 1e-5, xn + 1e-5]).reshape(2, -1), axis=0)[0] / 2e-5 \
             if len(xn) else np.zeros(0)
