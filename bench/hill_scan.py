@@ -86,10 +86,13 @@ def plot(rows, path):
     for name, r in rows.items():
         if "failed" in r:
             continue
+        ranks0 = next(r["ranks"] for r in rows.values() if "failed" not in r)
         ax.loglog(r["wall_s"], r["station_rms_mean_over_Ub"], "o")
-        ax.annotate(name, (r["wall_s"], r["station_rms_mean_over_Ub"]), fontsize=7)
+        ax.annotate(name + ("" if r["ranks"] == ranks0 else " [%d rank%s]" % (r["ranks"], "s" * (r["ranks"] > 1))),
+                    (r["wall_s"], r["station_rms_mean_over_Ub"]), fontsize=7)
     ax.axhline(0.03, color="k", ls="--", lw=0.8)
-    ax.set_xlabel("run time on %d ranks (s)" % next(r["ranks"] for r in rows.values() if "failed" not in r))
+    ax.set_xlabel("run time (s), on %d ranks unless marked" % next(r["ranks"] for r in rows.values()
+                                                                    if "failed" not in r))
     ax.set_ylabel("mean station RMS of u - u_ref (U_b)")
     ax.set_title("periodic hill, 1,500 s, against OpenFOAM (dashed: the 3 % target)", fontsize=9)
     fig.tight_layout()
