@@ -74,6 +74,14 @@ def reference():
     return ref, prof
 
 
+def station_bins(a, xs, zw, nb, dr):
+    """A frame's particles within dr of the station at x = xs (periodic in x):
+    their mask, and their bins of dr in height above the wall at zw (nb bins)."""
+    dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
+    m = np.abs(dx) < dr
+    return m, np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+
+
 def station_profiles(frames, dr, span):
     """u/U_b binned by height above the wall at each station: {xH: (heights/H, mean, spread)}."""
     out = {}
@@ -87,9 +95,7 @@ def station_profiles(frames, dr, span):
         rowsum = np.zeros((nb, rows))
         rowcnt = np.zeros((nb, rows))
         for _, a in frames:
-            dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
-            m = np.abs(dx) < dr
-            k = np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+            m, k = station_bins(a, xs, zw, nb, dr)
             r = np.clip((a[m, 2] / dr).astype(int), 0, rows - 1)
             np.add.at(sums, k, a[m, 4])
             np.add.at(cnt, k, 1)
@@ -121,9 +127,7 @@ def steady_noise_floor(frames, nh, dr):
         nb = int(np.ceil((geometry.HILL_TOP - zw) / dr))
         per = np.full((n, nb), np.nan)
         for j, (_, a) in enumerate(frames):
-            dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
-            m = np.abs(dx) < dr
-            k = np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+            m, k = station_bins(a, xs, zw, nb, dr)
             sums = np.bincount(k, weights=a[m, 4], minlength=nb)
             cnt = np.bincount(k, minlength=nb)
             with np.errstate(invalid="ignore", divide="ignore"):
@@ -235,15 +239,15 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
     t_end = flow[-1, 0]
     # the dump and the flow file are written at the same sample times (fix sph3d/sample, outdt)
-    times = flow[:len(frames), 0]
-    last = [f for f, t in zip(frames, times) if t >= 0.9 * t_end - 1e-9]
     if taildt > 0:
-        # the dense tail (in.hill's tail dump, from 0.9 tend every taildt) replaces the outdt frames
-        tail_times = np.loadtxt(wd / "hill.tail", ndmin=2)[:, 0]
-        # the dump also wrote the run's first step (LAMMPS writes step 0 of a dump's schedule): the
+        # the dense tail (in.hill's tail dump, from 0.9 tend every taildt) instead of the outdt frames;
+        # that dump also wrote the run's first step (LAMMPS writes step 0 of a dump's schedule): the
         # sample times are its last frames
-        tail = read_frames(wd / "hill.tail.dump")[-len(tail_times):]
-        last = [f for f, t in zip(tail, tail_times) if t >= 0.9 * t_end - 1e-9]
+        times = np.loadtxt(wd / "hill.tail", ndmin=2)[:, 0]
+        sampled = read_frames(wd / "hill.tail.dump")[-len(times):]
+    else:
+        times, sampled = flow[:len(frames), 0], frames
+    last = [f for f, t in zip(sampled, times) if t >= 0.9 * t_end - 1e-9]
     ref, rprof = reference()
     prof = station_profiles(last, dr, span)
     stations = []
