@@ -4,15 +4,21 @@ clear of them, LAMMPS data files (the periodic hill's walls; later scenes).
 - A flat wall built through the curve path gives exactly the particles of the
   block decks' convention (examples/common: layers at (k + 1/2) dr behind the
   face, fluid at (i + 1/2) dr), compared with LAMMPS's own lattice in a deck.
+- wall_depth 0 (the wall layers on the surface, the hill's layout since
+  2026-12-16): flat walls give exactly the channel deck's particles
+  (examples/poiseuille: walls at z = 0 and H, fictitious at k dr behind, fluid
+  at dr ... H - dr), read from a real run's first frame; the hill's wall
+  layers on the floor and the roof and its fluid at least a spacing from both.
 - A cylinder: every fictitious particle inside the solid at its layer's depth
   (to 0.05 dr, the polyline's budget), every fluid particle at least 0.5 dr
   from the surface, neighbours along each layer at most 1.1 dr apart.
 - The hill: along each layer no gap wider than 1.1 dr behind its concave foot
   or convex crest; and a particle-tracking run (dr = H/8, gravity tilted along
   the floor, 0.4 s, real lmp) in which no fluid particle ever gets behind the
-  wall layer (signed distance < -dr/2) nor is lost.
+  wall layer (signed distance < -dr/2, or < 0 with the layers on the surface)
+  nor is lost.
 - Bad input: a self-intersecting profile, dr <= 0, a span or period that is
-  not a multiple of dr.
+  not a multiple of dr, a wall depth outside [0, 1] spacing.
 """
 
 import numpy as np
@@ -61,6 +67,44 @@ write_dump all custom blocks.dump id type x y z modify format float %.15g
     lmps = key(d["type"], d["x"], d["y"], d["z"])
     assert len(ours) == len(lmps) == (12 * 3 * 5) + 2 * 4 * (12 * 3)
     assert ours == lmps
+
+
+def test_walls_on_the_surface_give_the_channel_decks_particles(tmp_path):
+    N, nxy, H = 6, 4, 2.0
+    dr = H / N
+    run_lmp(EXAMPLES / "poiseuille" / "in.poiseuille", tmp_path,
+            vars_={"N": N, "nxy": nxy, "tend": 1e-3, "dumpdt": 1e-3, "edir": EXAMPLES})
+    from sph3d.analysis import read_dump_exact
+    d = read_dump_exact(tmp_path / "poiseuille.dump", frame=0)
+    floor = g.Profile.flat(0.0, 0.0, nxy * dr, solid="below", periodic=True)
+    roof = g.Profile.flat(H, 0.0, nxy * dr, solid="above", periodic=True)
+    sc = g.channel_scene([floor, roof], nxy * dr, nxy * dr, dr, zcells=(-0.5 * dr, H + 0.5 * dr, N + 1),
+                         wall_depth=0.0)
+    key = lambda t, x, y, z: sorted(zip(t.astype(int), np.round(x / dr, 6), np.round(y / dr, 6),  # noqa: E731
+                                        np.round(z / dr, 6)))
+    ours = key(sc["type"], sc["x"][:, 0], sc["x"][:, 1], sc["x"][:, 2])
+    deck = key(d["type"], d["x"], d["y"], d["z"])
+    assert len(ours) == len(deck) == nxy * nxy * (N - 1 + 2 * 4)
+    assert ours == deck
+
+
+def test_hill_walls_on_the_surface():
+    dr = 0.0035
+    sc = g.hill_scene(dr, 2 * dr, wall_depth=0.0)
+    x, t, lay = sc["x"], sc["type"], sc["layer"]
+    floor = g.Profile.from_function(g.hill_floor, 0.0, g.HILL_L, periodic=True)
+    dist = np.minimum(floor.distance(x[:, 0], x[:, 2]), g.HILL_TOP - x[:, 2])
+    # each layer k at depth k dr behind its wall (0.05 dr: the polyline's budget), the wall layer on it
+    for k in range(4):
+        m = lay == k
+        assert np.all(np.abs(dist[m] + k * dr) < 0.05 * dr), k
+    # the fluid a spacing from both walls (the cells' height dz is within 2 % of dr), the flat part's
+    # first layers exactly one dz from the floor and from the roof
+    dz = sc["cell"][2]
+    assert abs(dz / dr - 1) < 0.02
+    assert dist[t == g.FLUID].min() >= min(dr, dz) - 1e-9 * dr
+    flat = (t == g.FLUID) & (np.abs(x[:, 0] - 4.5 * g.HILL_H) < dr)
+    assert abs(x[flat, 2].min() - dz) < 1e-9 and abs(g.HILL_TOP - x[flat, 2].max() - dz) < 1e-9
 
 
 def layer_gaps(q, closed):
@@ -119,11 +163,12 @@ def test_hill_counts_at_the_paper_resolution():
     assert abs(c["fluid"] / 315008 - 1) < 0.01, c     # the paper's fluid count, the same volume
 
 
-def test_hill_particles_stay_out_of_the_walls(tmp_path):
+@pytest.mark.parametrize("wall_depth", [0.5, 0.0])
+def test_hill_particles_stay_out_of_the_walls(tmp_path, wall_depth):
     dr = g.HILL_H / 8
     floor = g.Profile.from_function(g.hill_floor, 0.0, g.HILL_L, periodic=True)
     roof = g.Profile.flat(g.HILL_TOP, 0.0, g.HILL_L, solid="above", periodic=True)
-    sc = g.channel_scene([floor, roof], g.HILL_L, 4 * dr, dr)
+    sc = g.channel_scene([floor, roof], g.HILL_L, 4 * dr, dr, wall_depth=wall_depth)
     g.write_data(tmp_path / "hill.data", sc, rho0=1000.0)
     c0 = 10 * np.sqrt(2 * 9.81 * g.HILL_TOP)
     h = 1.2 * dr
@@ -167,7 +212,7 @@ run {int(0.4 / (0.4 * h / c0))}
         first = a[:, 1:4] if first is None else first
         moved = max(moved, np.abs(a[:, 1] - first[:, 0]).max())
     assert moved > 5 * dr          # the water did run along the floor, over the crest
-    assert worst > -0.5 * dr, worst / dr
+    assert worst > -wall_depth * dr, worst / dr     # never behind the wall layer
 
 
 @pytest.mark.parametrize("make,message", [
@@ -182,6 +227,8 @@ run {int(0.4 / (0.4 * h / c0))}
     (lambda: g.Profile([[0, 0]]), "at least 2 points"),
     (lambda: g.Profile([[0, 0], [1, np.nan]]), "finite"),
     (lambda: g.Profile.circle(0, 0, 1, solid="below"), "must be 'inside' or 'outside'"),
+    (lambda: g.channel_scene([g.Profile.flat(0, 0, 0.2, periodic=True)], 0.2, 0.04, 0.02, wall_depth=-0.5),
+     "wall_depth must be a number of spacings in"),
 ])
 def test_bad_input(make, message):
     with pytest.raises(g.GeometryError, match=message):

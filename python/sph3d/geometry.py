@@ -3,13 +3,20 @@ fictitious particles behind them along the wall normal (the paper's §4.5), and
 fluid particles on a lattice that keeps clear of the walls, written as a
 LAMMPS data file for ``read_data``.
 
-The conventions are those of the block decks (examples/common): the physical
-wall surface lies half a spacing in front of the wall layer, so the layers sit
-at depths (k + 1/2) dr behind it (k = 0: wall, type 2; k = 1, 2, 3: fictitious,
-type 3), each layer sampled at arc-length spacing dr; fluid particles sit on
-the lattice ((i + 1/2) dr, ...) of the fluid region and are kept where their
-distance from every wall is at least ``clearance`` dr (1/2 by default: a flat
-wall through a lattice plane then gives the block decks' particles).
+By default the conventions are those of the block decks (examples/common): the
+physical wall surface lies half a spacing in front of the wall layer, so the
+layers sit at depths (k + 1/2) dr behind it (k = 0: wall, type 2; k = 1, 2, 3:
+fictitious, type 3), each layer sampled at arc-length spacing dr; fluid
+particles sit on the lattice ((i + 1/2) dr, ...) of the fluid region and are
+kept where their distance from every wall is at least ``clearance`` dr (1/2 by
+default: a flat wall through a lattice plane then gives the block decks'
+particles). The fluid's volume then fills the container exactly (what a free
+surface needs), but the no-slip plane of these walls is the wall layer (the
+particles at rest; the channel's exact parabola, docs/validation/README.md),
+half a spacing outside the surface. ``wall_depth=0`` puts the wall layer on
+the surface (the paper's "wall particles" on the wall, layers at depths k dr)
+and keeps the fluid a spacing from it: the no-slip plane on the surface, for
+wall-bounded viscous flows (the periodic hill).
 
 A wall is given as a 2-D profile z = f(x) (or a polyline) of the x-z plane,
 extruded along y, with the solid on one side (``solid="below"`` or
@@ -248,17 +255,26 @@ def span_rows(span, dr):
     return int(round(n))
 
 
-def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zcells=None):
+def channel_scene(walls, length, span, dr, clearance=None, layers=3, zcells=None, wall_depth=0.5):
     """Wall, fictitious and fluid particles of a channel periodic in x (one
     period ``length``) and y (``span``, a multiple of dr) bounded by the
     profiles ``walls`` (a floor with solid below, a roof with solid above).
     Fluid cells are dr x dr x dz with dz = dr, or with ``zcells=(z0, z1)``
     dz = (z1 - z0)/round((z1 - z0)/dr) and cell faces on z0 and z1 (e.g. a
-    flat floor and a flat roof: the fluid then fills the height exactly).
+    flat floor and a flat roof: the fluid then fills the height exactly);
+    ``zcells=(z0, z1, n)``: n cells of (z1 - z0)/n.
     Returns a dict with ``x`` (N x 3), ``type`` (1 fluid, 2 wall, 3
     fictitious), ``layer`` (-1 fluid, 0..layers), ``box``, ``dr`` and
-    ``cell`` (the fluid cell's sizes)."""
+    ``cell`` (the fluid cell's sizes). ``wall_depth``: the wall layer's depth
+    behind the surface in dr (1/2: the block decks; 0: on the surface), the
+    fictitious layers a spacing apart behind it; ``clearance``: the fluid's
+    least distance from the surface in dr (default 1 - wall_depth: a spacing
+    from the wall layer)."""
     _check_dr(dr)
+    if not (isinstance(wall_depth, (int, float)) and 0.0 <= wall_depth <= 1.0):
+        raise GeometryError("wall_depth must be a number of spacings in [0, 1], got %r" % (wall_depth,))
+    if clearance is None:
+        clearance = 1.0 - wall_depth
     ny = span_rows(span, dr)
     nx = length / dr
     if abs(nx - round(nx)) > 1e-6 * max(1.0, nx):
@@ -269,7 +285,7 @@ def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zcells=None)
     zmin, zmax = np.inf, -np.inf
     for w in walls:
         for k in range(layers + 1):
-            q = w.layer((k + 0.5) * dr, dr)
+            q = w.layer((k + wall_depth) * dr, dr)
             q = q[(q[:, 0] >= 0.0) & (q[:, 0] < length)] if not w.periodic else np.c_[np.mod(q[:, 0], length), q[:, 1]]
             X = np.repeat(q[:, 0], ny)
             Z = np.repeat(q[:, 1], ny)
@@ -283,10 +299,11 @@ def channel_scene(walls, length, span, dr, clearance=0.5, layers=3, zcells=None)
     if zcells is None:
         dz, z0 = dr, 0.0
     else:
-        z0, z1 = zcells
+        z0, z1 = zcells[:2]
         if not (z1 > z0):
             raise GeometryError("zcells needs z0 < z1, got %r" % (zcells,))
-        dz = (z1 - z0) / max(1, int(math.floor((z1 - z0) / dr + 0.5)))
+        ncell = int(zcells[2]) if len(zcells) > 2 else max(1, int(math.floor((z1 - z0) / dr + 0.5)))
+        dz = (z1 - z0) / ncell
     xs = (np.arange(nx) + 0.5) * dr
     nz0, nz1 = int(math.floor((zmin - z0) / dz)), int(math.ceil((zmax - z0) / dz))
     zs = z0 + (np.arange(nz0, nz1) + 0.5) * dz
@@ -337,23 +354,29 @@ def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
         fh.write("\n".join(lines) + "\n" + body + "\n")
 
 
-def hill_scene(dr, span):
+def hill_scene(dr, span, wall_depth=0.0):
     """The periodic hill's particles (shared/data/hill/README.md): the hill floor
     and the flat roof at 3.035 H, one period 9 H in x, ``span`` in y (both
     multiples of dr), fluid cells fitted to the height between the flat floor
-    and the roof."""
+    and the roof: with wall_depth 1/2 their faces on the floor and the roof,
+    with 0 (wall layers on them) their centres a spacing dz from each, dz =
+    3.035 H / round(3.035 H / dr) in both cases."""
     floor = Profile.from_function(hill_floor, 0.0, HILL_L, solid="below", periodic=True)
     roof = Profile.flat(HILL_TOP, 0.0, HILL_L, solid="above", periodic=True)
-    return channel_scene([floor, roof], HILL_L, span, dr, zcells=(0.0, HILL_TOP))
+    n = max(1, int(math.floor(HILL_TOP / dr + 0.5)))
+    dz = HILL_TOP / n
+    off = (0.5 - wall_depth) * dz     # cells of dz from -off to the roof + off: n + 1 of them with wall_depth 0
+    ncell = n + int(round(2 * off / dz))
+    return channel_scene([floor, roof], HILL_L, span, dr, zcells=(-off, HILL_TOP + off, ncell), wall_depth=wall_depth)
 
 
-def hill_data(dr, span, path, rho0=1000.0):
+def hill_data(dr, span, path, rho0=1000.0, wall_depth=0.0):
     """Write the periodic hill's data file (called by examples/hill/in.hill
     through LAMMPS's python command on every rank: each writes its own copy and
     renames it over ``path``, so a reader never sees a partial file)."""
     import os
     import tempfile
-    sc = hill_scene(float(dr), float(span))
+    sc = hill_scene(float(dr), float(span), float(wall_depth))
     fd, tmp = tempfile.mkstemp(prefix=".hill-", suffix=".data", dir=os.path.dirname(os.path.abspath(path)))
     os.close(fd)
     write_data(tmp, sc, rho0=float(rho0), title="periodic hill, span %g" % float(span))
