@@ -286,7 +286,10 @@ def main():
         np.savetxt(out / ("profiles_%s.csv" % m), r.pop("profiles"), delimiter=",", fmt="%.8g",
                    header="x_over_H,height_above_wall_over_H,u_over_Ub,z_over_H (OpenFOAM %s cells)" % m)
         fields[m] = np.loadtxt(out / ("profiles_%s.csv" % m), delimiter=",")
+        # meanVelocityForce's driving force per unit mass (the kinematic pressure gradient, m/s^2) at the end
+        grad = [float(x) for x in re.findall(r"pressure gradient = ([0-9.eE+-]+)", log)[-1:]]
         r.update({"cells": nx * nz, "wall_s": wall, "final_residual_p": res_p[0] if res_p else None,
+                  "pressure_gradient": grad[0] if grad else None,
                   "final_residual_Ux": res_u[0] if res_u else None, "converged": "SIMPLE solution converged" in log,
                   "max_non_orthogonality": float(re.search(r"Mesh non-orthogonality Max: ([0-9.]+)", chk).group(1))})
         res["meshes"][m] = r
@@ -303,6 +306,7 @@ def main():
         res["reference_mesh"] = a.meshes[-1]
         fine = res["meshes"][a.meshes[-1]]
         res["separation_xH"], res["reattachment_xH"] = fine["separation_xH"], fine["reattachment_xH"]
+        res["pressure_gradient"] = fine["pressure_gradient"]
     (out / "reference.json").write_text(json.dumps(res, indent=1))
 
 
