@@ -25,28 +25,37 @@ sys.path.insert(0, str(ROOT / "python"))
 from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
+# the runs before 2026-12-16 (session 9): the wall layers half a spacing behind the floor and the roof (the
+# block decks' layout) and the fluid-mean velocity held at 1.2869e-3 m/s (U_b x 2.035 H over the hill
+# polynomial's mean height)
+OLD = {"walldepth": 0.5, "umean": 1.2869e-3}
 RUNS = {
     # (taildt 0: the runs before the tail dump, averaging the last tenth's frames every outdt = 25 s)
     # without density diffusion (the deck's default until 2026-12-16)
-    "dr 3.5 mm, K 20": {"dr": 0.0035, "ddiff": 0.0, "taildt": 0.0},
-    "dr 2.52 mm, K 20": {"dr": 0.00252, "ddiff": 0.0, "taildt": 0.0},    # 100 spacings over the period
-    "dr 2 mm, K 20": {"dr": 0.002, "ddiff": 0.0, "taildt": 0.0},
-    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice", "ddiff": 0.0, "taildt": 0.0},
-    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris", "ddiff": 0.0, "taildt": 0.0},
+    "dr 3.5 mm, K 20": {"dr": 0.0035, "ddiff": 0.0, "taildt": 0.0, **OLD},
+    "dr 2.52 mm, K 20": {"dr": 0.00252, "ddiff": 0.0, "taildt": 0.0, **OLD},    # 100 spacings over the period
+    "dr 2 mm, K 20": {"dr": 0.002, "ddiff": 0.0, "taildt": 0.0, **OLD},
+    "dr 3.5 mm, kvisc lattice": {"dr": 0.0035, "kvisc": "lattice", "ddiff": 0.0, "taildt": 0.0, **OLD},
+    "dr 3.5 mm, morris": {"dr": 0.0035, "visc": "morris", "ddiff": 0.0, "taildt": 0.0, **OLD},
     # issue 11: density diffusion (Molteni form: no gravity in the hill), the deck's default since 2026-12-16
-    "dr 3.5 mm, K 20, ddiff 0.1": {"dr": 0.0035, "ddiff": 0.1, "taildt": 0.0},
-    "dr 2 mm, K 20, ddiff 0.1": {"dr": 0.002, "ddiff": 0.1, "taildt": 0.0},
+    "dr 3.5 mm, K 20, ddiff 0.1": {"dr": 0.0035, "ddiff": 0.1, "taildt": 0.0, **OLD},
+    "dr 2 mm, K 20, ddiff 0.1": {"dr": 0.002, "ddiff": 0.1, "taildt": 0.0, **OLD},
     # 2026-12-16: the boundary densities from the fluid's pressure (wallrho extrapolate, made for moving
     # walls): no drift of the wall densities from the pressure next to them, which the hill's near-wall
     # velocity was sensitive to (docs/pair_sph3d.md, walltension)
     "dr 3.5 mm, K 20, ddiff 0.1, wallrho extrapolate": {"dr": 0.0035, "ddiff": 0.1, "pextra": "wallrho extrapolate",
-                                                        "taildt": 0.0},
-    "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2, "taildt": 0.0},
-    "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05, "taildt": 0.0},
+                                                        "taildt": 0.0, **OLD},
+    "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2, "taildt": 0.0, **OLD},
+    "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05, "taildt": 0.0, **OLD},
     # 2026-12-16 (session 8): the deck's defaults (ddiff 0.05) with the last tenth sampled every 2 s
     # (76 frames: the averages and the steady check with their noise floor), at 2 and 1.5 mm
-    "dr 2 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0},
-    "dr 1.5 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0},
+    "dr 2 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, **OLD},
+    "dr 1.5 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0, **OLD},
+    # 2026-12-16 (session 9): the wall layers on the floor and the roof (in.hill's walldepth 0, its default
+    # since): the no-slip plane of these walls is the wall layer, which the runs above had half a spacing
+    # outside the reference's walls; the held mean from the particles' volume
+    "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
+    "dr 1.5 mm, walls on the surface, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
 }
 
 
@@ -59,6 +68,7 @@ def brief(res):
                                 "options", "separation_xH", "reattachment_xH", "bulk_error", "bulk_error_max",
                                 "crest_bulk_over_Ub", "steady_change", "steady_change_frames", "steady_noise_floor",
                                 "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")} | {
+        "roof_noslip_dr": res.get("roof_noslip_dr"), "drag_over_reference": res.get("drag_over_reference"),
         "stations": [{k: s[k] for k in ("xH", "rms_over_Ub", "max_over_Ub", "span_spread_over_Ub")}
                      for s in res["stations"]]}
 
@@ -66,15 +76,17 @@ def brief(res):
 def table(rows):
     f = lambda v, p="%.3f": "-" if v is None else p % v  # noqa: E731
     out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) | separation / reattachment (x/H) "
-           "| bulk error | steady change / its noise floor (U_b) |", "|---|---|---|---|---|---|---|---|"]
+           "| bulk error | steady change / its noise floor (U_b) | no-slip plane above the roof (dr) |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
         if "failed" in r:
-            out.append("| %s | failed: %s |||||||" % (name, r["failed"]))
+            out.append("| %s | failed: %s ||||||||" % (name, r["failed"]))
             continue
-        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f / %s |" % (
+        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f / %s | %s |" % (
             name, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"],
             f(r["separation_xH"], "%.2f"), f(r["reattachment_xH"], "%.2f"), r["reference"]["separation_xH"],
-            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"], f(r.get("steady_noise_floor"), "%.4f")))
+            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"], f(r.get("steady_noise_floor"), "%.4f"),
+            f(r.get("roof_noslip_dr"), "%.2f")))
     return "\n".join(out) + "\n"
 
 

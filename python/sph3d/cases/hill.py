@@ -8,23 +8,38 @@ Figures, each from the SPH run's last tenth (the frames written there,
 averaged; chosen before any run):
 - stations: at the ten ERCOFTAC stations x/H, the fluid particles within dr of
   the station (all rows across the span) binned by height above the local wall
-  in bins of dr; the RMS and largest difference of u/U_b from the reference
-  interpolated to the bins' heights; the spread across the span (the largest
-  standard deviation over the span rows of a bin, in U_b);
+  in bins of dr; each particle's u/U_b against the reference interpolated to
+  its own height, averaged over a bin (so the figure does not depend on where
+  the particles sit in their bins: the first layer sits at a spacing from the
+  wall, not at the first bin's centre); the RMS and the largest of the bins'
+  differences; the spread across the span (the largest standard deviation
+  over the span rows of a bin, in U_b); the profiles reported at the bins'
+  mean particle heights;
 - separation and reattachment on the lower wall: where the tangential
   velocity of the fluid within 1.5 dr of the floor (binned in x by dr) changes
   sign, as the reference finds them from its wall cells;
 - bulk: the held mean velocity against its target over the second half, and
   the crest's bulk velocity (the flux through |x| < dr at the crest over 2.035 H)
   against U_b;
-- steady_change: the change of the station profiles between the means of the
-  first and the second half of the last tenth (RMS over a station's bins,
-  largest over the stations), in U_b; steady_noise_floor: what that measure
+- steady_change: the change of the station profiles' differences from the
+  reference (above) between the means of the first and the second half of the
+  last tenth (RMS over a station's bins, largest over the stations), in U_b;
+  against the reference so that particles moving between height bins do not
+  read as a change of the flow (bins' u compared directly read 0.0126 U_b on
+  the 1.5-mm run where this reads 0.0069: near the crest's wall, where the
+  first bins' mean heights moved by 0.07-0.2 dr between the halves);
+  steady_noise_floor: what that measure
   reads for a flow that does not change, from the frames' scatter (the frames:
   the tail dump's, every taildt, where the size has one; else every outdt);
   steady_change_frames: the largest bin
   change between the tenth's first and last single frames (the first
   definition: one frame carries the particle noise);
+- roof_noslip_dr: where the velocity next to the roof extrapolates to zero,
+  in dr above the roof (mean over the stations of a parabola through the six
+  bins nearest it): 0 where the SPH wall's no-slip plane is the reference's;
+- drag_over_reference: the total drag, the held force per unit mass over the
+  last tenth (its outdt samples) times the fluid's volume (the particles'),
+  over the reference's driving pressure gradient times its fluid area x span;
 - field: the last tenth's mean u/U_b binned in (x, z) by dr (the picture's
   third panel: the recirculation).
 """
@@ -82,41 +97,99 @@ def station_bins(a, xs, zw, nb, dr):
     return m, np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
 
 
-def station_profiles(frames, dr, span):
-    """u/U_b binned by height above the wall at each station: {xH: (heights/H, mean, spread)}."""
+def reference_at(rprof, s, hz):
+    """The reference's u/U_b at station s and heights hz/H above its wall
+    (linear in height; NaN outside its range)."""
+    rr = rprof[rprof[:, 0] == s]
+    return np.where((hz >= rr[0, 1]) & (hz <= rr[-1, 1]), np.interp(hz, rr[:, 1], rr[:, 2]), np.nan)
+
+
+def station_profiles(frames, dr, span, rprof=None):
+    """u/U_b binned by height above the wall at each station, {xH: dict}:
+    ``bin`` (the bins' indices), ``height`` (the mean height/H of the bin's
+    particles: a bin's particles do not sit at its centre, the first layer
+    least of all), ``u`` (the bin's mean), ``spread`` (the largest standard
+    deviation over the span rows) and, with the reference's profiles rprof,
+    ``resid``: the bin's mean of u - u_ref(h) over its particles, each
+    against the reference at its own height (NaN where a particle lies
+    outside the reference's range), so that particles moving between bins
+    do not read as a change of the flow."""
     out = {}
     rows = max(1, int(round(span / dr)))
     for s in STATIONS:
         xs = s * H
         zw = float(geometry.hill_floor(xs))
         nb = int(np.ceil((geometry.HILL_TOP - zw) / dr))
-        sums = np.zeros(nb)
-        cnt = np.zeros(nb)
+        sums, hsum, rsum, cnt, rcnt = (np.zeros(nb) for _ in range(5))
         rowsum = np.zeros((nb, rows))
         rowcnt = np.zeros((nb, rows))
         for _, a in frames:
             m, k = station_bins(a, xs, zw, nb, dr)
             r = np.clip((a[m, 2] / dr).astype(int), 0, rows - 1)
+            hp = (a[m, 3] - zw) / H
             np.add.at(sums, k, a[m, 4])
+            np.add.at(hsum, k, hp)
             np.add.at(cnt, k, 1)
             np.add.at(rowsum, (k, r), a[m, 4])
             np.add.at(rowcnt, (k, r), 1)
+            if rprof is not None:
+                res = a[m, 4] / UB - reference_at(rprof, s, hp)
+                ok = np.isfinite(res)
+                np.add.at(rsum, k[ok], res[ok])
+                np.add.at(rcnt, k[ok], 1)
         ok = cnt > 0
-        mean = sums[ok] / cnt[ok] / UB
         with np.errstate(invalid="ignore", divide="ignore"):
             rm = rowsum / rowcnt / UB
+            resid = np.where(rcnt > 0, rsum / rcnt, np.nan)
         spread = np.nanstd(np.where(rowcnt > 0, rm, np.nan), axis=1)[ok]
-        out[s] = ((np.arange(nb)[ok] + 0.5) * dr / H, mean, spread)
+        out[s] = {"bin": np.flatnonzero(ok), "height": hsum[ok] / cnt[ok], "u": sums[ok] / cnt[ok] / UB,
+                  "spread": spread, "resid": resid[ok]}
     return out
 
 
-def steady_noise_floor(frames, nh, dr):
+def roof_noslip(prof, dr, nfit=6):
+    """Where the velocity next to the roof extrapolates to zero: at each
+    station, a parabola through the nfit bins nearest the roof (at their mean
+    heights), its zero nearest the roof, as a height above the roof in dr (0:
+    the no-slip plane on the roof, as the reference has it; > 0: above it, the
+    fluid slipping along the roof); the mean over the stations. (On the
+    1.5-mm run with the wall layers half a spacing above the roof: 0.64, the
+    stations 0.59-0.72; straight lines through the nearest 2, 3, 4 bins:
+    0.77, 0.71, 0.74.)"""
+    out = []
+    for s in STATIONS:
+        p = prof[s]
+        if len(p["height"]) < nfit:
+            continue
+        gap = (geometry.HILL_TOP - float(geometry.hill_floor(s * H))) / H
+        d = (gap - p["height"][-nfit:]) * H / dr          # distance below the roof, in dr
+        r = np.roots(np.polyfit(d, p["u"][-nfit:], 2))
+        r = r[np.isreal(r)].real
+        if len(r):
+            out.append(-r[np.argmin(np.abs(r))])
+    return float(np.mean(out)) if out else None
+
+
+def profile_change(a, b):
+    """Per station, (RMS, largest) over the bins both profiles have of the
+    change of their residuals (station_profiles with the reference), in U_b."""
+    out = {}
+    for s in STATIONS:
+        common, ia, ib = np.intersect1d(a[s]["bin"], b[s]["bin"], return_indices=True)
+        d = a[s]["resid"][ia] - b[s]["resid"][ib]
+        d = d[np.isfinite(d)]
+        out[s] = (float(np.sqrt(np.mean(d ** 2))), float(np.abs(d).max())) if len(d) else (0.0, 0.0)
+    return out
+
+
+def steady_noise_floor(frames, nh, rprof, dr):
     """What steady_change would read for a flow that does not change at all:
-    from the scatter of each station bin's mean over the single frames (s^2,
-    the sample variance across frames), the RMS difference of the two halves'
-    means is sqrt(s^2 (1/nh + 1/(n - nh))) if the frames are independent
-    (consecutive frames that share noise make the true floor higher); RMS over
-    a station's bins, largest over the stations, in U_b. None with < 4 frames."""
+    from the scatter of each station bin's residual over the single frames
+    (s^2, the sample variance across frames), the RMS difference of the two
+    halves' means is sqrt(s^2 (1/nh + 1/(n - nh))) if the frames are
+    independent (consecutive frames that share noise make the true floor
+    higher); RMS over a station's bins, largest over the stations, in U_b.
+    None with < 4 frames."""
     n = len(frames)
     if n < 4:
         return None
@@ -128,10 +201,12 @@ def steady_noise_floor(frames, nh, dr):
         per = np.full((n, nb), np.nan)
         for j, (_, a) in enumerate(frames):
             m, k = station_bins(a, xs, zw, nb, dr)
-            sums = np.bincount(k, weights=a[m, 4], minlength=nb)
-            cnt = np.bincount(k, minlength=nb)
+            res = a[m, 4] / UB - reference_at(rprof, s, (a[m, 3] - zw) / H)
+            ok = np.isfinite(res)
+            sums = np.bincount(k[ok], weights=res[ok], minlength=nb)
+            cnt = np.bincount(k[ok], minlength=nb)
             with np.errstate(invalid="ignore", divide="ignore"):
-                per[j] = np.where(cnt > 0, sums / cnt / UB, np.nan)
+                per[j] = np.where(cnt > 0, sums / cnt, np.nan)
         ok = np.all(np.isfinite(per), axis=0)
         if not ok.any():
             continue
@@ -249,37 +324,32 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
         times, sampled = flow[:len(frames), 0], frames
     last = [f for f, t in zip(sampled, times) if t >= 0.9 * t_end - 1e-9]
     ref, rprof = reference()
-    prof = station_profiles(last, dr, span)
+    prof = station_profiles(last, dr, span, rprof)
     stations = []
     for s in STATIONS:
-        hz, u, spread = prof[s]
-        rr = rprof[rprof[:, 0] == s]
-        ur = np.interp(hz, rr[:, 1], rr[:, 2])
-        inside = (hz >= rr[0, 1]) & (hz <= rr[-1, 1])
-        d = (u - ur)[inside]
+        p = prof[s]
+        d = p["resid"][np.isfinite(p["resid"])]
         stations.append({"xH": s, "rms_over_Ub": float(np.sqrt(np.mean(d ** 2))), "max_over_Ub": float(np.abs(d).max()),
-                         "span_spread_over_Ub": float(np.nanmax(spread)) if len(spread) else None,
-                         "height_over_H": hz.tolist(), "u_over_Ub": u.tolist()})
+                         "span_spread_over_Ub": float(np.nanmax(p["spread"])) if len(p["spread"]) else None,
+                         "height_over_H": p["height"].tolist(), "u_over_Ub": p["u"].tolist()})
     sep, reat, (xw, utw) = wall_sign_changes(last, dr)
-    def change(a, b):
-        # per station, over the bins both have: (largest, RMS) difference of u/U_b
-        out = []
-        for s in STATIONS:
-            n = min(len(a[s][1]), len(b[s][1]))
-            d = np.abs(a[s][1][:n] - b[s][1][:n])
-            out.append((float(d.max()), float(np.sqrt(np.mean(d ** 2)))))
-        return out
-    # steady_change: the mean profiles of the first and the second half of the
-    # last tenth (RMS over a station's bins, largest over the stations);
-    # steady_change_frames: the largest bin difference between its first and
-    # last frame (what was reported first; one frame carries the particle noise)
+    roof = roof_noslip(prof, dr)
+    # steady_change: the residuals' change between the mean profiles of the
+    # first and the second half of the last tenth (RMS over a station's bins,
+    # largest over the stations); steady_change_frames: the largest bin change
+    # between its first and last frame (what was reported first; one frame
+    # carries the particle noise)
     nh = max(1, len(last) // 2)
-    steady = max(c[1] for c in change(station_profiles(last[:nh], dr, span), station_profiles(last[nh:], dr, span)))
-    noise = steady_noise_floor(last, nh, dr)
-    steady_frames = max(c[0] for c in change(station_profiles(last[:1], dr, span), station_profiles(last[-1:], dr, span)))
+    steady = max(c[0] for c in profile_change(station_profiles(last[:nh], dr, span, rprof),
+                                              station_profiles(last[nh:], dr, span, rprof)).values())
+    noise = steady_noise_floor(last, nh, rprof, dr)
+    steady_frames = max(c[1] for c in profile_change(station_profiles(last[:1], dr, span, rprof),
+                                                     station_profiles(last[-1:], dr, span, rprof)).values())
     field = velocity_field(last, dr)
     half = flow[:, 0] >= 0.5 * t_end
-    umean_target = float(variables.get("umean", 1.2869e-3))
+    # the held mean's target: the flow file's fifth column (in.hill computes it from the particles), or
+    # the deck variable of runs from before it
+    umean_target = float(flow[-1, 4]) if flow.shape[1] > 4 else float(variables.get("umean", 1.2869e-3))
     # crest flux from the dumps: the fluid within dr of the crest, each particle its cell's volume
     qs = []
     for _, a in last:
@@ -288,6 +358,12 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     dz = geometry.HILL_TOP / int(np.floor(geometry.HILL_TOP / dr + 0.5))    # the fluid cells' height (hill_scene)
     crest = float(np.mean(qs)) * dr * dr * dz / (2 * dr * span * (geometry.HILL_TOP - H)) / UB
     natoms = len(frames[0][1])
+    # the total drag: the held force per unit mass times the fluid's mass, against the reference's pressure
+    # gradient times its fluid's mass (per unit rho: the particles' volume, the reference's area x span)
+    tenth = flow[:, 0] >= 0.9 * t_end - 1e-9
+    drag = None
+    if ref.get("pressure_gradient"):
+        drag = float(np.mean(flow[tenth, 2]) * natoms * dr * dr * dz / (ref["pressure_gradient"] * ref["fluid_area_m2"] * span))
     out = {"case": "hill", "size": size, "dr": dr, "span": span, "particles": None, "fluid_particles": natoms,
            "steps": steps, "ranks": nprocs, "wall_s": wall_s, "tend": float(t_end),
            "options": variables, "stations": stations,
@@ -295,14 +371,15 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
            "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
            "crest_bulk_over_Ub": crest, "steady_change": steady, "steady_change_frames": steady_frames,
-           "steady_noise_floor": noise,
+           "steady_noise_floor": noise, "roof_noslip_dr": roof, "drag_over_reference": drag,
            "station_rms_mean_over_Ub": float(np.mean([st["rms_over_Ub"] for st in stations])),
            "station_rms_max_over_Ub": float(max(st["rms_over_Ub"] for st in stations)),
            "field": field,
            "lost": natoms - min(len(a) for _, a in frames),
            "reference": {"separation_xH": ref["separation_xH"], "reattachment_xH": ref["reattachment_xH"],
                          "mesh": ref["reference_mesh"], "solver": ref["solver"],
-                         "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub")},
+                         "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub"),
+                         "pressure_gradient": ref.get("pressure_gradient")},
            "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
            "averaged_frames": len(last)}
     m = re.search(r"^\s+(\d+) atoms$", Path(log).read_text(), re.M)
