@@ -20,13 +20,14 @@ def dw(q):
 
 
 def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.1, form="monaghan",
-           alpha=0.0, delta=0.0, gravity=None):
+           alpha=0.0, delta=0.0, gravity=None, nopull=False):
     """Forces and density rates. Per-type arrays are indexed by type (1-based).
     alpha: Monaghan (1992) artificial viscosity; delta: Molteni-Colagrossi (2009)
     density diffusion between fluid particles; with ``gravity`` (a vector) the
     hydrostatic form (after Fourtakas et al. 2019): rho_a - rho_b less the
     hydrostatic difference (rho/c^2)_ab g.r_ab, (rho/c^2) averaged over a, b
-    with c^2 = c0^2 (rho/rho0)^(gamma-1)."""
+    with c^2 = c0^2 (rho/rho0)^(gamma-1). nopull (wallpull no): the pressure
+    term of a fluid-boundary pair with p_a + p_b floored at 0."""
     n = len(x)
     p = np.array([rho0[t] * c0[t] ** 2 / gamma[t] * ((rho[i] / rho0[t]) ** gamma[t] - 1.0)
                   for i, t in enumerate(types)])                        # Eq. (2)
@@ -49,7 +50,10 @@ def forces(x, v, rho, types, mass, fluid, rho0, c0, gamma, nu, h, K=20.0, eta=0.
             else:
                 nu_ab = nu[ta] if fluid[ta] else nu[tb]
             ma, mb = mass[ta], mass[tb]
-            press = (p[a] + p[b]) / (rho[a] * rho[b])
+            psum = p[a] + p[b]
+            if nopull and fluid[ta] != fluid[tb]:
+                psum = max(psum, 0.0)
+            press = psum / (rho[a] * rho[b])
             cbar = 0.5 * (c0[ta] + c0[tb])
             if ur < 0:                                                   # approaching pairs only
                 mu = h * ur / (r * r + (eta * h) ** 2)

@@ -48,6 +48,7 @@ CASES = [
      "pair_style sph3d: kvisc sets K of viscosity monaghan; viscosity morris has no K"),
     (dict(extra="change_box all triclinic"), "pair_style sph3d supports orthogonal boxes only; this box is triclinic"),
     (dict(pair_style="pair_style sph3d 0.03 walltension 1"), "pair_style sph3d: walltension must be no or yes, got '1'"),
+    (dict(pair_style="pair_style sph3d 0.03 wallpull off"), "pair_style sph3d: wallpull must be yes or no, got 'off'"),
     (dict(pair_style="pair_style sph3d 0.03 wallrho mirror"), "pair_style sph3d: wallrho must be continuity or extrapolate, got 'mirror'"),
     (dict(pair_style="pair_style sph3d 0.03 cavitation 100"),
      "pair_style sph3d: cavitation pressure 100 must lie in (-14285.7, 0] for fluid type 1"),

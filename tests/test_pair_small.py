@@ -108,6 +108,24 @@ def test_stabilisation_terms(lammps_instance, case, alpha, delta, with_fix, summ
     assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))
 
 
+# below rho0 (negative pressures): one fluid particle pulled by the wall, the other pushed
+TENSION = [(1, (0.0, 0.0, 0.0), (0.1, -0.2, 0.05), 990.0),
+           (1, (0.017, -0.011, 0.02), (0.0, 0.4, -0.1), 1012.0),
+           (3, (0.01, 0.0, -0.025), (0.0, 0.0, 0.0), 995.0)]
+
+
+@pytest.mark.parametrize("with_fix,summation", [(False, "fast"), (True, "fast"), (True, "ordered")])
+def test_wallpull_no(lammps_instance, with_fix, summation):
+    """wallpull no: a fluid-boundary pair's pressure term with p_a + p_b floored
+    at 0 (the wall pushes, never pulls); the fluid-fluid pair as before."""
+    f, drho = run_case(lammps_instance, TENSION, "monaghan", with_fix, "on", summation, extra="wallpull no")
+    fr, dr = reference(TENSION, nopull=True)
+    f0, _ = reference(TENSION)
+    assert np.max(np.abs(fr - f0)) > 1e-3 * np.max(np.abs(f0))      # the floor acts on this case
+    assert np.max(np.abs(f - fr)) <= 1e-12 * np.max(np.abs(fr))
+    assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))
+
+
 @pytest.mark.parametrize("case", ["two fluid", "three with wall"])
 @pytest.mark.parametrize("with_fix,summation", [(False, "fast"), (True, "fast"), (True, "ordered")])
 def test_hydrostatic_diffusion(lammps_instance, case, with_fix, summation):

@@ -12,6 +12,7 @@
 #include "force.h"
 #include "memory.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -78,7 +79,7 @@ void PairSPH3D::allocate()
   par.gamma.assign(n + 1, 0.0);
   par.nu.assign(n + 1, 0.0);
   eos.assign(n + 1, EOSMonaghan());
-  fcoeff.assign((n + 1) * (n + 1), ForceCoeffs{0.0, 0.0, 0.0});
+  fcoeff.assign((n + 1) * (n + 1), ForceCoeffs{0.0, 0.0, 0.0, -HUGE_VAL});
   ddiff_pref.assign((n + 1) * (n + 1), 0.0);
 }
 
@@ -86,7 +87,7 @@ void PairSPH3D::allocate()
    pair_style sph3d h [viscosity monaghan|morris] [kvisc K|lattice] [eta E]
                       [summation fast|ordered] [background P] [avisc alpha]
                       [ddiff delta] [ddiff_form molteni|fourtakas]
-                      [wall noslip|slip] [walltension no|yes] [cavitation P]
+                      [wall noslip|slip] [walltension no|yes] [wallpull yes|no] [cavitation P]
                       [densitybound W H|none] [intrusion error|ignore]
                       [wallrho continuity|extrapolate] [simd auto|portable|avx2|avx512]
 ------------------------------------------------------------------------- */
@@ -145,6 +146,8 @@ void PairSPH3D::settings(int narg, char **arg)
       p.wall_rho = choice(key, val, {"continuity", "extrapolate"});
     } else if (key == "walltension") {
       p.wall_tension = choice(key, val, {"no", "yes"});
+    } else if (key == "wallpull") {
+      p.wall_nopull = choice(key, val, {"yes", "no"});
     } else if (key == "cavitation") {
       p.cavitation = utils::numeric(FLERR, val, false, lmp);    // checked in init_style
       p.has_cavitation = 1;
@@ -249,7 +252,9 @@ double PairSPH3D::init_one(int i, int j)
   const double nu_visc = (par.wall_slip && (kind[i] != FLUID || kind[j] != FLUID)) ? 0.0 : nu_ij;    // wall slip
   // 2 alpha cbar h (the 2 of 1/rhobar), and 2 delta h cbar between fluids only
   const double cbar = 0.5 * (par.c0[i] + par.c0[j]);
-  const ForceCoeffs c = {par.kvisc * nu_visc, nu_visc, 2.0 * par.avisc * cbar * par.h};
+  // wallpull no: the pressure term of a fluid-boundary pair is floored at 0 (a push only)
+  const bool nopull = par.wall_nopull && (kind[i] == FLUID) != (kind[j] == FLUID);
+  const ForceCoeffs c = {par.kvisc * nu_visc, nu_visc, 2.0 * par.avisc * cbar * par.h, nopull ? 0.0 : -HUGE_VAL};
   const double dd = (kind[i] == FLUID && kind[j] == FLUID) ? 2.0 * par.ddiff * par.h * cbar : 0.0;
   const int n1 = atom->ntypes + 1;
   fcoeff[i * n1 + j] = fcoeff[j * n1 + i] = c;
@@ -275,7 +280,7 @@ std::vector<Field> setting_fields(Params &p)
   return {d(p.h),         d(p.kvisc),     d(p.eta),        i(p.kvisc_user),   i(p.viscosity),
           i(p.ordered),   d(p.background), d(p.avisc),     d(p.ddiff),        i(p.ddiff_form),
           i(p.wall_slip), i(p.wall_tension), d(p.cavitation), i(p.has_cavitation),
-          d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion), i(p.wall_rho)};
+          d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion), i(p.wall_rho), i(p.wall_nopull)};
 }
 std::vector<Field> type_fields(Params &p, int t)
 {

@@ -83,6 +83,7 @@ struct ForceCoeffs {
   double kvnu;    // K nu_ab (viscosity monaghan)
   double nu;      // nu_ab (viscosity morris)
   double avp;     // 2 alpha cbar h (artificial viscosity)
+  double pmin;    // the least p_a + p_b of the pressure term: -inf, or 0 (wallpull no, fluid-boundary)
 };
 
 /* the force of one pair on a, Eq. (8) with the viscous form and the artificial
@@ -96,7 +97,9 @@ static inline void pair_force(double dx, double dy, double dz, double dvx, doubl
 {
   const double rsq = dx * dx + dy * dy + dz * dz;
   const double ur = dvx * dx + dvy * dy + dvz * dz;
-  double bracket = (pi + pj) * (iri * irj);    // Eq. (8), pressure
+  double psum = pi + pj;
+  psum = psum < c.pmin ? c.pmin : psum;        // wallpull no (a NaN passes: NaN < x is false)
+  double bracket = psum * (iri * irj);         // Eq. (8), pressure
   if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
     bracket -= c.kvnu * ur / ((rhoi + rhoj) * (rsq + eta2));
   if (AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only: min(u.r, 0), exactly

@@ -28,6 +28,9 @@ struct Params {
   int ddiff_form = DD_MOLTENI;    // DD_MOLTENI or DD_FOURTAKAS
   int wall_slip = 0;              // 1: no viscous term between fluid and boundary particles
   int wall_tension = 0;           // 1: boundary densities may fall below rho0
+  // wallpull yes|no: the pressure term of a fluid-boundary pair as Eq. (8) has it (yes, the paper's),
+  // or never attractive, max(p_a + p_b, 0) (no: a wall pushes the fluid but cannot hold it)
+  int wall_nopull = 0;
   // wallrho continuity|extrapolate: boundary densities by Eq. (13) (the paper), or each step from
   // the pressure of the fluid around them carried to them hydrostatically (moving bodies)
   int wall_rho = 0;
