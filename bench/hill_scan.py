@@ -56,6 +56,15 @@ RUNS = {
     # outside the reference's walls; the held mean from the particles' volume
     "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
     "dr 1.5 mm, walls on the surface, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
+    # a background pressure of 0.05 Pa (0.27 rho0 c0^2 / 7; about 5 rho0 (2 U_b)^2, several times the
+    # largest dynamic pressure drop): the absolute pressure stays positive, so no wall pulls fluid onto it
+    # (the run above held four particles, one per span row, at rest 0.82 dr off the crest for its whole tail)
+    "dr 2 mm, walls on the surface, background 0.05 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
+                                                                     "walldepth": 0.0, "pextra": "background 0.05"},
+    # the wall pushes but never pulls (pair_style sph3d wallpull no): the attraction that held them without
+    # the background pressure's added drag
+    "dr 2 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
+                                                             "walldepth": 0.0, "pextra": "wallpull no"},
 }
 
 

@@ -8,7 +8,16 @@ real lmp on 2 ranks) and the committed Eulerian reference.
 - The reference files parse, and the separation and reattachment points
   recomputed from the committed wall-velocity file (where the first cell's
   tangential velocity changes sign) are the recorded ones; the two finest
-  meshes' recorded points agree to 0.05 H.
+  meshes' recorded points agree to 0.05 H; the recorded driving pressure
+  gradients of the two meshes agree to 0.1 % (the profiles' 0.16 % budget).
+- The analysis on synthetic frames (no run): particles carrying exactly the
+  reference's u at random heights read a station error of 0 (each against
+  the reference at its own height: against the bins' centres the same
+  particles read the profile's slope times their offset), and a change of 0
+  between halves whose particles sit at different heights; a linear profile
+  with its zero 0.5 dr above the roof reads roof_noslip_dr = 0.5 (to 0.02:
+  the parabola's fit of a straight line is exact but for round-off and the
+  bins' mean heights).
 """
 
 import json
@@ -40,6 +49,63 @@ def test_reference_files_agree_with_their_record():
     assert all(m["converged"] for m in ref["meshes"].values())
 
 
+def test_reference_pressure_gradients_agree():
+    ref = json.loads((REF / "reference.json").read_text())
+    g = [m["pressure_gradient"] for m in ref["meshes"].values()]
+    assert all(x > 0 for x in g) and abs(g[0] / g[1] - 1) < 1e-3
+    assert ref["pressure_gradient"] == ref["meshes"][ref["reference_mesh"]]["pressure_gradient"]
+
+
+def synthetic_frames(rprof, dr, span, seed, profile=None):
+    """Frames of particles at the ten stations (within dr in x), at random
+    heights, carrying u = profile(s, h/H) (default: the reference's)."""
+    from sph3d import geometry as g
+    from sph3d.cases import hill as hl
+    rng = np.random.default_rng(seed)
+    rows = []
+    for s in hl.STATIONS:
+        zw = float(g.hill_floor(s * hl.H))
+        n = 4000
+        rr = rprof[rprof[:, 0] == s]                      # within the reference's heights
+        hz = rng.uniform(rr[0, 1] * hl.H, rr[-1, 1] * hl.H, n)
+        x = s * hl.H + rng.uniform(-0.9 * dr, 0.9 * dr, n)
+        u = (hl.reference_at(rprof, s, hz / hl.H) if profile is None else profile(s, hz / hl.H)) * hl.UB
+        rows.append(np.c_[np.zeros(n), np.mod(x, g.HILL_L), rng.uniform(0, span, n), zw + hz, u, np.zeros(n)])
+    a = np.vstack(rows)
+    a[:, 0] = np.arange(1, len(a) + 1)
+    return [(0, a)]
+
+
+def test_station_error_is_taken_at_each_particles_height():
+    from sph3d.cases import hill as hl
+    _, rprof = hl.reference()
+    dr, span = 0.002, 0.008
+    prof = hl.station_profiles(synthetic_frames(rprof, dr, span, 1), dr, span, rprof)
+    for s in hl.STATIONS:
+        r = prof[s]["resid"]
+        assert np.all(np.abs(r[np.isfinite(r)]) < 1e-12), s
+    # against the bins' centres the same particles would read an error: the check can fail
+    p = prof[0.05]
+    centre = (p["bin"] + 0.5) * dr / hl.H
+    assert np.nanmax(np.abs(p["u"] - hl.reference_at(rprof, 0.05, centre))) > 0.01
+    # two halves with their particles at other heights: no change
+    other = hl.station_profiles(synthetic_frames(rprof, dr, span, 2), dr, span, rprof)
+    assert max(c[0] for c in hl.profile_change(prof, other).values()) < 1e-12
+
+
+def test_roof_noslip_reads_the_plane_of_a_linear_profile():
+    from sph3d import geometry as g
+    from sph3d.cases import hill as hl
+    _, rprof = hl.reference()
+    dr, span = 0.002, 0.008
+
+    def slipping(s, hz):    # u/U_b = 0.07 (d/dr + 0.5), d the distance below the roof
+        gap = (g.HILL_TOP - float(g.hill_floor(s * hl.H))) / hl.H
+        return 0.07 * ((gap - hz) * hl.H / dr + 0.5)
+    prof = hl.station_profiles(synthetic_frames(rprof, dr, span, 3, slipping), dr, span)
+    assert abs(hl.roof_noslip(prof, dr) - 0.5) < 0.02
+
+
 def test_hill_quick_holds_the_flow_rate(tmp_path):
     from test_validate import validate
     res, _ = validate("hill", tmp_path, "--np", "2")
@@ -47,7 +113,8 @@ def test_hill_quick_holds_the_flow_rate(tmp_path):
     assert res["lost"] == 0
     assert res["tend"] >= 300.0 - 1e-6
     for key in ("case", "size", "particles", "steps", "ranks", "wall_s", "stations", "separation_xH",
-                "reattachment_xH", "bulk_error", "steady_change", "reference"):
+                "reattachment_xH", "bulk_error", "steady_change", "reference", "roof_noslip_dr",
+                "drag_over_reference"):
         assert key in res, key
     assert [s["xH"] for s in res["stations"]] == [0.05, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]
     assert res["reference"]["separation_xH"] is not None

@@ -141,7 +141,12 @@ def station_profiles(frames, dr, span, rprof=None):
         with np.errstate(invalid="ignore", divide="ignore"):
             rm = rowsum / rowcnt / UB
             resid = np.where(rcnt > 0, rsum / rcnt, np.nan)
-        spread = np.nanstd(np.where(rowcnt > 0, rm, np.nan), axis=1)[ok]
+        rv = np.where(rowcnt > 0, rm, np.nan)
+        spread = np.full(nb, np.nan)
+        two = np.sum(rowcnt > 0, axis=1) >= 2          # a spread needs two rows
+        if two.any():
+            spread[two] = np.nanstd(rv[two], axis=1)
+        spread = spread[ok]
         out[s] = {"bin": np.flatnonzero(ok), "height": hsum[ok] / cnt[ok], "u": sums[ok] / cnt[ok] / UB,
                   "spread": spread, "resid": resid[ok]}
     return out
@@ -330,7 +335,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
         p = prof[s]
         d = p["resid"][np.isfinite(p["resid"])]
         stations.append({"xH": s, "rms_over_Ub": float(np.sqrt(np.mean(d ** 2))), "max_over_Ub": float(np.abs(d).max()),
-                         "span_spread_over_Ub": float(np.nanmax(p["spread"])) if len(p["spread"]) else None,
+                         "span_spread_over_Ub": float(np.nanmax(p["spread"])) if np.isfinite(p["spread"]).any() else None,
                          "height_over_H": p["height"].tolist(), "u_over_Ub": p["u"].tolist()})
     sep, reat, (xw, utw) = wall_sign_changes(last, dr)
     roof = roof_noslip(prof, dr)
