@@ -28,7 +28,7 @@ from sph3d.validate import write_json  # noqa: E402
 # the runs before 2026-12-16 (session 9): the wall layers half a spacing behind the floor and the roof (the
 # block decks' layout) and the fluid-mean velocity held at 1.2869e-3 m/s (U_b x 2.035 H over the hill
 # polynomial's mean height)
-OLD = {"walldepth": 0.5, "umean": 1.2869e-3}
+OLD = {"walldepth": 0.5, "umean": 1.2869e-3, "wallpull": "yes"}
 RUNS = {
     # (taildt 0: the runs before the tail dump, averaging the last tenth's frames every outdt = 25 s)
     # without density diffusion (the deck's default until 2026-12-16)
@@ -54,17 +54,22 @@ RUNS = {
     # 2026-12-16 (session 9): the wall layers on the floor and the roof (in.hill's walldepth 0, its default
     # since): the no-slip plane of these walls is the wall layer, which the runs above had half a spacing
     # outside the reference's walls; the held mean from the particles' volume
-    "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
-    "dr 1.5 mm, walls on the surface, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0},
+    "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "yes"},
     # a background pressure of 0.05 Pa (0.27 rho0 c0^2 / 7; about 5 rho0 (2 U_b)^2, several times the
     # largest dynamic pressure drop): the absolute pressure stays positive, so no wall pulls fluid onto it
     # (the run above held four particles, one per span row, at rest 0.82 dr off the crest for its whole tail)
     "dr 2 mm, walls on the surface, background 0.05 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
-                                                                     "walldepth": 0.0, "pextra": "background 0.05"},
+                                                                     "walldepth": 0.0, "wallpull": "yes",
+                                                                     "pextra": "background 0.05"},
     # the wall pushes but never pulls (pair_style sph3d wallpull no): the attraction that held them without
     # the background pressure's added drag
+    # (in.hill's defaults since: walldepth 0, wallpull no)
     "dr 2 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
                                                              "walldepth": 0.0, "pextra": "wallpull no"},
+    "dr 1.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0,
+                                                               "walldepth": 0.0, "wallpull": "no"},
+    "dr 3.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0035, "ddiff": 0.05, "taildt": 2.0,
+                                                               "walldepth": 0.0, "wallpull": "no"},
 }
 
 
