@@ -9,7 +9,9 @@ real lmp on 2 ranks) and the committed Eulerian reference.
   recomputed from the committed wall-velocity file (where the first cell's
   tangential velocity changes sign) are the recorded ones; the two finest
   meshes' recorded points agree to 0.05 H; the recorded driving pressure
-  gradients of the two meshes agree to 0.1 % (the profiles' 0.16 % budget).
+  gradients of the two meshes agree to 0.1 % (the profiles' 0.16 % budget);
+  its separation and reattachment seen from heights off the floor make a
+  bubble that shortens with the height.
 - The analysis on synthetic frames (no run): particles carrying exactly the
   reference's u at random heights read a station error of 0 (each against
   the reference at its own height: against the bins' centres the same
@@ -54,6 +56,20 @@ def test_reference_pressure_gradients_agree():
     g = [m["pressure_gradient"] for m in ref["meshes"].values()]
     assert all(x > 0 for x in g) and abs(g[0] / g[1] - 1) < 1e-3
     assert ref["pressure_gradient"] == ref["meshes"][ref["reference_mesh"]]["pressure_gradient"]
+
+
+def test_reference_bubble_seen_from_above_is_shorter():
+    """The reference's sign changes a distance d off the floor (what a probe at
+    that height reads): the separation moves downstream and the reattachment
+    upstream as d grows (the reversed layer thins towards both points), from
+    the wall's values."""
+    ref = json.loads((REF / "reference.json").read_text())
+    at = ref["sign_changes_at_height_mm"]
+    hs = sorted(at, key=float)
+    sep = [ref["separation_xH"]] + [at[h][0] for h in hs]
+    reat = [ref["reattachment_xH"]] + [at[h][1] for h in hs]
+    assert all(b > a for a, b in zip(sep, sep[1:])), sep
+    assert all(b < a for a, b in zip(reat, reat[1:])), reat
 
 
 def synthetic_frames(rprof, dr, span, seed, profile=None):

@@ -233,6 +233,21 @@ def analyse(work, nx, nz):
             sep = xw[i] + (xw[i + 1] - xw[i]) * ut[i] / (ut[i] - ut[i + 1])
         if sep is not None and ut[i] < 0 <= ut[i + 1] and reat is None:
             reat = xw[i] + (xw[i + 1] - xw[i]) * ut[i] / (ut[i] - ut[i + 1])
+    # the same sign changes a distance d off the floor (along its normal, interpolated in each column):
+    # what a probe at that height reads (SPH's near-floor fluid sits about a spacing up)
+    ct = 1.0 / np.sqrt(1 + dz ** 2)
+    utt = (Us[:, :, 0] + Us[:, :, 2] * dz[:, None]) * ct[:, None]
+    dn = (Cs[:, :, 2] - hill_floor(xw)[:, None]) * ct[:, None]
+    at_height = {}
+    for d in np.arange(1, 17) * 0.25e-3:
+        v = np.array([np.interp(d, dn[j], utt[j]) for j in range(nx)])
+        s_ = r_ = None
+        for i in range(nx - 1):
+            if v[i] > 0 >= v[i + 1] and s_ is None and xw[i] < 0.5 * HILL_L:
+                s_ = xw[i] + (xw[i + 1] - xw[i]) * v[i] / (v[i] - v[i + 1])
+            if s_ is not None and v[i] < 0 <= v[i + 1] and r_ is None:
+                r_ = xw[i] + (xw[i + 1] - xw[i]) * v[i] / (v[i] - v[i + 1])
+        at_height["%.2f" % (d * 1e3)] = [None if s_ is None else s_ / HILL_H, None if r_ is None else r_ / HILL_H]
     # the crest's flow rate: U_b over 2.035 H
     crest = Us[0, :, 0]
     zc = Cs[0, :, 2]
@@ -240,7 +255,8 @@ def analyse(work, nx, nz):
     return {"profiles": np.array(profiles), "wall": np.c_[xw / HILL_H, ut / UB],
             "separation_xH": None if sep is None else sep / HILL_H,
             "reattachment_xH": None if reat is None else reat / HILL_H,
-            "crest_bulk_over_Ub": q / (HILL_TOP - float(hill_floor(xcol[0]))) / UB, "iterations": int(last.name)}
+            "crest_bulk_over_Ub": q / (HILL_TOP - float(hill_floor(xcol[0]))) / UB, "iterations": int(last.name),
+            "sign_changes_at_height_mm": at_height}
 
 
 def main():
@@ -307,6 +323,7 @@ def main():
         fine = res["meshes"][a.meshes[-1]]
         res["separation_xH"], res["reattachment_xH"] = fine["separation_xH"], fine["reattachment_xH"]
         res["pressure_gradient"] = fine["pressure_gradient"]
+        res["sign_changes_at_height_mm"] = fine["sign_changes_at_height_mm"]
     (out / "reference.json").write_text(json.dumps(res, indent=1))
 
 

@@ -17,7 +17,10 @@ averaged; chosen before any run):
   mean particle heights;
 - separation and reattachment on the lower wall: where the tangential
   velocity of the fluid within 1.5 dr of the floor (binned in x by dr) changes
-  sign, as the reference finds them from its wall cells;
+  sign, against the reference's own at the wall (its wall shear), and beside them the
+  reference's sign changes at the probe's mean height (reference.json has
+  them every 0.25 mm): near both points the reversed layer is thinner than a
+  spacing, so a probe a spacing up reads a shorter bubble than the wall does;
 - bulk: the held mean velocity against its target over the second half, and
   the crest's bulk velocity (the flux through |x| < dr at the crest over 2.035 H)
   against U_b;
@@ -239,11 +242,13 @@ def velocity_field(frames, dr):
 
 
 def wall_sign_changes(frames, dr):
-    """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it."""
+    """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it,
+    the binned tangential velocity, and that fluid's mean distance from the floor (m)."""
     floor = geometry.Profile.from_function(geometry.hill_floor, 0.0, geometry.HILL_L, periodic=True)
     nb = int(round(geometry.HILL_L / dr))
     sums = np.zeros(nb)
     cnt = np.zeros(nb)
+    dsum, dcnt = 0.0, 0
     offsets = np.linspace(-1.5 * dr, 1.5 * dr, 13)
     for _, a in frames:
         x = np.mod(a[:, 1], geometry.HILL_L)
@@ -253,7 +258,10 @@ def wall_sign_changes(frames, dr):
         top = geometry.hill_floor(np.mod(x[:, None] + offsets, geometry.HILL_L)).max(axis=1)
         cand = np.flatnonzero(a[:, 3] - top < 1.75 * dr)
         near = np.zeros(len(x), bool)
-        near[cand] = floor.distance(x[cand], a[cand, 3]) < 1.5 * dr
+        dist = floor.distance(x[cand], a[cand, 3])
+        near[cand] = dist < 1.5 * dr
+        dsum += float(dist[dist < 1.5 * dr].sum())
+        dcnt += int((dist < 1.5 * dr).sum())
         xn = x[near]
         slope = np.gradient(geometry.hill_floor(np.r_[xn - 1e-5, xn + 1e-5]).reshape(2, -1), axis=0)[0] / 2e-5 \
             if len(xn) else np.zeros(0)
@@ -270,7 +278,8 @@ def wall_sign_changes(frames, dr):
             sep = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
         elif sep is not None and reat is None and ut[i] < 0 <= ut[i + 1]:
             reat = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
-    return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB)
+    return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB), \
+        (dsum / dcnt if dcnt else None)
 
 
 def hill_variables(size, extra=None):
@@ -337,7 +346,16 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
         stations.append({"xH": s, "rms_over_Ub": float(np.sqrt(np.mean(d ** 2))), "max_over_Ub": float(np.abs(d).max()),
                          "span_spread_over_Ub": float(np.nanmax(p["spread"])) if np.isfinite(p["spread"]).any() else None,
                          "height_over_H": p["height"].tolist(), "u_over_Ub": p["u"].tolist()})
-    sep, reat, (xw, utw) = wall_sign_changes(last, dr)
+    sep, reat, (xw, utw), probe_d = wall_sign_changes(last, dr)
+    # the reference's sign changes at the probe's height (like with like; reference.json, by 0.25 mm)
+    at = ref.get("sign_changes_at_height_mm")
+    ref_at_probe = [None, None]
+    if at and probe_d is not None:
+        hs = np.array(sorted(float(k) for k in at))
+        for k in (0, 1):
+            vals = np.array([np.nan if at["%.2f" % h][k] is None else at["%.2f" % h][k] for h in hs])
+            ref_at_probe[k] = float(np.interp(probe_d * 1e3, np.r_[0.0, hs],
+                                              np.r_[ref["separation_xH" if k == 0 else "reattachment_xH"], vals]))
     roof = roof_noslip(prof, dr)
     # steady_change: the residuals' change between the mean profiles of the
     # first and the second half of the last tenth (RMS over a station's bins,
@@ -384,7 +402,10 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
            "reference": {"separation_xH": ref["separation_xH"], "reattachment_xH": ref["reattachment_xH"],
                          "mesh": ref["reference_mesh"], "solver": ref["solver"],
                          "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub"),
-                         "pressure_gradient": ref.get("pressure_gradient")},
+                         "pressure_gradient": ref.get("pressure_gradient"),
+                         "probe_height_mm": None if probe_d is None else probe_d * 1e3,
+                         "separation_at_probe_height_xH": ref_at_probe[0],
+                         "reattachment_at_probe_height_xH": ref_at_probe[1]},
            "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
            "averaged_frames": len(last)}
     m = re.search(r"^\s+(\d+) atoms$", Path(log).read_text(), re.M)
