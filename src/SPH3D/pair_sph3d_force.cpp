@@ -83,25 +83,26 @@ void PairSPH3D::compute(int eflag, int vflag)
   }
   particle_state();
 
-  // the loops that exist: [list mode][evflag][viscosity][artificial viscosity]
+  // the loops that exist: [list mode][evflag][viscosity][terms: bit 0 artificial viscosity, bit 1
+  // wallpull no] (a scene without a term does not pay for it)
   typedef void (PairSPH3D::*Loop)(const PairList &);
-#define SPH3D_LOOPS(LIST, EV)                                                                                   \
-  {                                                                                                             \
-    &PairSPH3D::force_loop<LIST, EV, VISC_NONE, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_NONE, 1>,             \
-        &PairSPH3D::force_loop<LIST, EV, VISC_MONAGHAN, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_MONAGHAN, 1>, \
-        &PairSPH3D::force_loop<LIST, EV, VISC_MORRIS, 0>, &PairSPH3D::force_loop<LIST, EV, VISC_MORRIS, 1>      \
-  }
-  static const Loop loops[4][2][6] = {{SPH3D_LOOPS(0, 0), SPH3D_LOOPS(0, 1)},
-                                      {SPH3D_LOOPS(1, 0), SPH3D_LOOPS(1, 1)},
-                                      {SPH3D_LOOPS(2, 0), SPH3D_LOOPS(2, 1)},
-                                      {SPH3D_LOOPS(3, 0), SPH3D_LOOPS(3, 1)}};
+#define SPH3D_TERMS(LIST, EV, VISC)                                                                        \
+  &PairSPH3D::force_loop<LIST, EV, VISC, 0>, &PairSPH3D::force_loop<LIST, EV, VISC, 1>,                    \
+      &PairSPH3D::force_loop<LIST, EV, VISC, 2>, &PairSPH3D::force_loop<LIST, EV, VISC, 3>
+#define SPH3D_LOOPS(LIST, EV) \
+  { SPH3D_TERMS(LIST, EV, VISC_NONE), SPH3D_TERMS(LIST, EV, VISC_MONAGHAN), SPH3D_TERMS(LIST, EV, VISC_MORRIS) }
+  static const Loop loops[4][2][12] = {{SPH3D_LOOPS(0, 0), SPH3D_LOOPS(0, 1)},
+                                       {SPH3D_LOOPS(1, 0), SPH3D_LOOPS(1, 1)},
+                                       {SPH3D_LOOPS(2, 0), SPH3D_LOOPS(2, 1)},
+                                       {SPH3D_LOOPS(3, 0), SPH3D_LOOPS(3, 1)}};
 #undef SPH3D_LOOPS
+#undef SPH3D_TERMS
   const int visc = any_viscosity ? par.viscosity : VISC_NONE;
-  const int av = par.avisc > 0.0;
+  const int av = (par.avisc > 0.0 ? 1 : 0) | (par.wall_nopull ? 2 : 0);
   const int mode = list_mode();
   if (mode == FULL_ORDERED) sort_neighbors();
   npairs = npips = 0;
-  (this->*loops[mode][evflag ? 1 : 0][2 * visc + av])(lists());
+  (this->*loops[mode][evflag ? 1 : 0][4 * visc + av])(lists());
 
   if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
     const PairList L = lists();

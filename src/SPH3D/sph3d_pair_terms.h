@@ -86,9 +86,10 @@ struct ForceCoeffs {
   double pmin;    // the least p_a + p_b of the pressure term: -inf, or 0 (wallpull no, fluid-boundary)
 };
 
-/* the force of one pair on a, Eq. (8) with the viscous form and the artificial
-   viscosity of the scene; dwr = W'(r)/r, d = r_ab, dv = u_ab. fpair is the
-   central part (for the virial), (fx, fy, fz) the whole force. */
+/* the force of one pair on a, Eq. (8) with the viscous form and the terms of
+   the scene (AV: bit 0 the artificial viscosity, bit 1 wallpull no's floor);
+   dwr = W'(r)/r, d = r_ab, dv = u_ab. fpair is the central part (for the
+   virial), (fx, fy, fz) the whole force. */
 template <int VISC, int AV>
 static inline void pair_force(double dx, double dy, double dz, double dvx, double dvy, double dvz, double dwr,
                               double mi, double mj, double pi, double pj, double iri, double irj, double rhoi,
@@ -98,11 +99,11 @@ static inline void pair_force(double dx, double dy, double dz, double dvx, doubl
   const double rsq = dx * dx + dy * dy + dz * dz;
   const double ur = dvx * dx + dvy * dy + dvz * dz;
   double psum = pi + pj;
-  psum = psum < c.pmin ? c.pmin : psum;        // wallpull no (a NaN passes: NaN < x is false)
-  double bracket = psum * (iri * irj);         // Eq. (8), pressure
+  if (AV & 2) psum = psum < c.pmin ? c.pmin : psum;    // wallpull no (a NaN passes: NaN < x is false)
+  double bracket = psum * (iri * irj);                 // Eq. (8), pressure
   if (VISC == VISC_MONAGHAN)    // Eq. (8), viscous: central, K nu/(rho_a+rho_b) (u.r)/(r^2+eta^2)
     bracket -= c.kvnu * ur / ((rhoi + rhoj) * (rsq + eta2));
-  if (AV)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only: min(u.r, 0), exactly
+  if (AV & 1)    // Monaghan (1992): Pi_ab = -alpha cbar mu_ab / rhobar, approaching pairs only: min(u.r, 0), exactly
     bracket -= c.avp * (0.5 * (ur - std::fabs(ur))) / ((rhoi + rhoj) * (rsq + eta2));
   fpair = -mi * mj * bracket * dwr;
   fx = fpair * dx;
