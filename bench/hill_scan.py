@@ -66,7 +66,7 @@ RUNS = {
     # (in.hill's defaults since: walldepth 0, wallpull no)
     "dr 2 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
                                                              "walldepth": 0.0, "pextra": "wallpull no"},
-    # (1.5 mm: started 2026-12-16 and stopped at 280 s for time; the next run of the plan)
+    # (1.5 mm: started twice on 2026-12-16 and stopped for time, at 280 s and 700 s; the next run of the plan)
     "dr 1.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0,
                                                                "walldepth": 0.0, "wallpull": "no"},
     "dr 3.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0035, "ddiff": 0.05, "taildt": 2.0,
