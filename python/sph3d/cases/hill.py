@@ -29,7 +29,7 @@ averaged; chosen before any run):
   last tenth (RMS over a station's bins, largest over the stations), in U_b;
   against the reference so that particles moving between height bins do not
   read as a change of the flow (bins' u compared directly read 0.0126 U_b on
-  the 1.5-mm run where this reads 0.0069: near the crest's wall, where the
+  the 1.5-mm run where this reads 0.0073: near the crest's wall, where the
   first bins' mean heights moved by 0.07-0.2 dr between the halves);
   steady_noise_floor: what that measure
   reads for a flow that does not change, from the frames' scatter (the frames:
@@ -190,7 +190,7 @@ def profile_change(a, b):
     return out
 
 
-def steady_noise_floor(frames, nh, rprof, dr):
+def steady_noise_floor(frames, nh, rprof, dr, span):
     """What steady_change would read for a flow that does not change at all:
     from the scatter of each station bin's residual over the single frames
     (s^2, the sample variance across frames), the RMS difference of the two
@@ -201,20 +201,13 @@ def steady_noise_floor(frames, nh, rprof, dr):
     n = len(frames)
     if n < 4:
         return None
+    per_frame = [station_profiles([f], dr, span, rprof) for f in frames]
     worst = 0.0
     for s in STATIONS:
-        xs = s * H
-        zw = float(geometry.hill_floor(xs))
-        nb = int(np.ceil((geometry.HILL_TOP - zw) / dr))
+        nb = int(np.ceil((geometry.HILL_TOP - float(geometry.hill_floor(s * H))) / dr))
         per = np.full((n, nb), np.nan)
-        for j, (_, a) in enumerate(frames):
-            m, k = station_bins(a, xs, zw, nb, dr)
-            res = a[m, 4] / UB - reference_at(rprof, s, (a[m, 3] - zw) / H)
-            ok = np.isfinite(res)
-            sums = np.bincount(k[ok], weights=res[ok], minlength=nb)
-            cnt = np.bincount(k[ok], minlength=nb)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                per[j] = np.where(cnt > 0, sums / cnt, np.nan)
+        for j, p in enumerate(per_frame):
+            per[j, p[s]["bin"]] = p[s]["resid"]
         ok = np.all(np.isfinite(per), axis=0)
         if not ok.any():
             continue
@@ -365,7 +358,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     nh = max(1, len(last) // 2)
     steady = max(c[0] for c in profile_change(station_profiles(last[:nh], dr, span, rprof),
                                               station_profiles(last[nh:], dr, span, rprof)).values())
-    noise = steady_noise_floor(last, nh, rprof, dr)
+    noise = steady_noise_floor(last, nh, rprof, dr, span)
     steady_frames = max(c[1] for c in profile_change(station_profiles(last[:1], dr, span, rprof),
                                                      station_profiles(last[-1:], dr, span, rprof)).values())
     field = velocity_field(last, dr)
