@@ -229,6 +229,7 @@ run {int(0.4 / (0.4 * h / c0))}
     (lambda: g.Profile.circle(0, 0, 1, solid="below"), "must be 'inside' or 'outside'"),
     (lambda: g.channel_scene([g.Profile.flat(0, 0, 0.2, periodic=True)], 0.2, 0.04, 0.02, wall_depth=-0.5),
      "wall_depth must be a number of spacings in"),
+    (lambda: g.hill_scene(0.0035, 0.007, wall_depth=0.25), "the hill's wall_depth must be 0 or 0.5"),
 ])
 def test_bad_input(make, message):
     with pytest.raises(g.GeometryError, match=message):

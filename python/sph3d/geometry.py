@@ -363,6 +363,8 @@ def hill_scene(dr, span, wall_depth=0.0):
     3.035 H / round(3.035 H / dr) in both cases."""
     floor = Profile.from_function(hill_floor, 0.0, HILL_L, solid="below", periodic=True)
     roof = Profile.flat(HILL_TOP, 0.0, HILL_L, solid="above", periodic=True)
+    if wall_depth not in (0.0, 0.5):    # the cells fit the height a whole number of times for these two
+        raise GeometryError("the hill's wall_depth must be 0 or 0.5 spacings, got %r" % (wall_depth,))
     n = max(1, int(math.floor(HILL_TOP / dr + 0.5)))
     dz = HILL_TOP / n
     off = (0.5 - wall_depth) * dz     # cells of dz from -off to the roof + off: n + 1 of them with wall_depth 0
