@@ -73,6 +73,28 @@ RUNS = {
                                                                "walldepth": 0.0, "wallpull": "no"},
     "dr 2.52 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.00252, "ddiff": 0.05, "taildt": 2.0,
                                                                 "walldepth": 0.0, "wallpull": "no"},
+    # 2026-12-16 (session 10): wallpull no is a wall-only floor, so in the low pressure behind the crest the
+    # fluid next to the floor feels its fluid neighbours' pull with nothing from the wall to balance it
+    # (2|p|/rho0 x |sum of grad W over the wall side|, about 1e-3 m/s^2 at |p| = 1e-3 Pa, 200 times the
+    # driving gradient). A background pressure shifts every pressure alike; the reference's pressure range
+    # is 2.1e-3 Pa (OpenFOAM's 252x128 field), so 0.005 Pa keeps it positive with 1/10 of the 0.05 Pa above
+    "dr 2 mm, walls on the surface, background 0.005 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
+                                                                      "walldepth": 0.0, "wallpull": "yes",
+                                                                      "pextra": "background 0.005"},
+    # (that run: no pairs, but one row across the span held at rest 1.02 dr off the floor at x/H = 0.36 for
+    # its whole tail, the first sign change; beyond it the near-floor velocity turns at 0.5 and 4.32; its
+    # first 5 minutes ran at half speed, the host's: 1,648 s is not a speed figure): the
+    # wall lattice's tangential corrugation of its push grows with the absolute pressure, so the least
+    # background that keeps the pressure positive: 0.002 Pa (the reference's pressure lies within -1.3e-3 and
+    # +0.8e-3 Pa of its mean), with and without the floor of wallpull no against the noise's excursions
+    "dr 2 mm, walls on the surface, background 0.002 Pa, wallpull no, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "background 0.002"},
+    # (results: with wallpull no the bubble is the same as without the background, 0.91 / 3.78 H, so the
+    # floor's missing wall pull is not what shortens it; with wallpull yes three particles were held at
+    # rest 0.90-1.08 dr off the crest again: 0.002 Pa does not keep every pair's p_a + p_b positive there.
+    # in.hill's defaults unchanged: wallpull no, no background)
+    "dr 2 mm, walls on the surface, background 0.002 Pa, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "yes", "pextra": "background 0.002"},
 }
 
 
