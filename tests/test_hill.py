@@ -72,9 +72,12 @@ def test_reference_bubble_seen_from_above_is_shorter():
     assert all(b < a for a, b in zip(reat, reat[1:])), reat
 
 
-def synthetic_frames(rprof, dr, span, seed, profile=None):
+def synthetic_frames(rprof, dr, span, seed, profile=None, hmin=0.0):
     """Frames of particles at the ten stations (within dr in x), at random
-    heights, carrying u = profile(s, h/H) (default: the reference's)."""
+    heights, carrying u = profile(s, h/H) (default: the reference's) of a
+    flow that follows the walls: a particle's fraction of the gap between the
+    floor under it and the roof is that of the height h at the station; h at
+    least hmin (m)."""
     from sph3d import geometry as g
     from sph3d.cases import hill as hl
     rng = np.random.default_rng(seed)
@@ -83,10 +86,12 @@ def synthetic_frames(rprof, dr, span, seed, profile=None):
         zw = float(g.hill_floor(s * hl.H))
         n = 4000
         rr = rprof[rprof[:, 0] == s]                      # within the reference's heights
-        hz = rng.uniform(rr[0, 1] * hl.H, rr[-1, 1] * hl.H, n)
+        hz = rng.uniform(max(rr[0, 1] * hl.H, hmin), rr[-1, 1] * hl.H, n)
         x = s * hl.H + rng.uniform(-0.9 * dr, 0.9 * dr, n)
         u = (hl.reference_at(rprof, s, hz / hl.H) if profile is None else profile(s, hz / hl.H)) * hl.UB
-        rows.append(np.c_[np.zeros(n), np.mod(x, g.HILL_L), rng.uniform(0, span, n), zw + hz, u, np.zeros(n)])
+        f = g.hill_floor(np.mod(x, g.HILL_L))
+        z = f + hz * (g.HILL_TOP - f) / (g.HILL_TOP - zw)
+        rows.append(np.c_[np.zeros(n), np.mod(x, g.HILL_L), rng.uniform(0, span, n), z, u, np.zeros(n)])
     a = np.vstack(rows)
     a[:, 0] = np.arange(1, len(a) + 1)
     return [(0, a)]
@@ -107,6 +112,41 @@ def test_station_error_is_taken_at_each_particles_height():
     # two halves with their particles at other heights: no change
     other = hl.station_profiles(synthetic_frames(rprof, dr, span, 2), dr, span, rprof)
     assert max(c[0] for c in hl.profile_change(prof, other).values()) < 1e-12
+
+
+def test_station_heights_follow_the_floor_under_each_particle():
+    """On the sloped stations (x/H = 0.5, 1, 8: slope about 0.78) a
+    particle dr from the station has its floor up to 0.78 dr from the
+    station's. With the particles a spacing or more off the floor under them
+    (as SPH's are), heights from the station's floor put only those downhill
+    of it into the first bin, at a height below their own: on the lee's
+    crest side (x/H = 0.5) and the windward face (x/H = 8), where the
+    reference's flow next to the floor is forward, that bin reads the
+    reference's own flow too fast (3.4 and 3.7 % of U_b here; asserted: more
+    than 1 %, a third of the 3 % target, so the difference is material).
+    Heights from the floor under each particle read it exactly.
+    Flat stations: the two heights are the same."""
+    from sph3d import geometry as g
+    from sph3d.cases import hill as hl
+    _, rprof = hl.reference()
+    dr, span = 0.002, 0.008
+    frames = synthetic_frames(rprof, dr, span, 4, hmin=dr)
+    prof = hl.station_profiles(frames, dr, span, rprof)
+    a = frames[0][1]
+    for s in hl.STATIONS:
+        zw = float(g.hill_floor(s * hl.H))
+        nb = int(np.ceil((g.HILL_TOP - zw) / dr))
+        m, hgt, k = hl.station_bins(a, s * hl.H, zw, nb, dr)
+        plain = a[m, 3] - zw                       # from the station's floor
+        res = a[m, 4] / hl.UB - hl.reference_at(rprof, s, plain / hl.H)
+        first = (plain < dr) & np.isfinite(res)
+        r = prof[s]["resid"]
+        assert np.all(np.abs(r[np.isfinite(r)]) < 1e-12), s
+        if s in (0.5, 1.0, 8.0):
+            if s != 1.0:                           # (x/H = 1: under the reversed flow, the sign turns)
+                assert res[first].mean() > 0.01, (s, res[first].mean())
+        elif s != 0.05:                            # x/H = 0.05: flat to 3.19 mm from the crest, the window 3.4
+            assert np.allclose(hgt, plain, rtol=0, atol=1e-15), s
 
 
 def test_roof_noslip_reads_the_plane_of_a_linear_profile():

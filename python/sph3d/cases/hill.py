@@ -11,7 +11,8 @@ averaged; chosen before any run):
   in bins of dr; each particle's u/U_b against the reference interpolated to
   its own height, averaged over a bin (so the figure does not depend on where
   the particles sit in their bins: the first layer sits at a spacing from the
-  wall, not at the first bin's centre); the RMS and the largest of the bins'
+  wall, not at the first bin's centre; heights terrain-following, from the
+  floor under each particle: station_bins); the RMS and the largest of the bins'
   differences; the spread across the span (the largest standard deviation
   over the span rows of a bin, in U_b); the profiles reported at the bins'
   mean particle heights;
@@ -94,10 +95,24 @@ def reference():
 
 def station_bins(a, xs, zw, nb, dr):
     """A frame's particles within dr of the station at x = xs (periodic in x):
-    their mask, and their bins of dr in height above the wall at zw (nb bins)."""
-    dx = np.mod(a[:, 1] - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
+    their mask, their heights carried to the station's vertical (m above its
+    wall at zw) and their bins of dr in that height (nb bins).
+
+    The height is terrain-following: a particle at x, z keeps its fraction of
+    the gap between the floor under it, f(x), and the roof,
+    (z - f(x)) / (roof - f(x)), at the station. Where the floor slopes (x/H =
+    0.5, 1 and 8: slope -0.76, -0.78, +0.78) the floor under a particle dr
+    from the station lies up to 0.78 dr from the station's; measured from the
+    station's floor, a particle downhill of it reads as nearer the wall than it
+    is, and the first bins collect those (they reach them first), faster than
+    the reference at the height they are binned at. Where the floor is flat
+    (x/H = 0.05, 2 ... 7) this is z - zw, as before."""
+    x = np.mod(a[:, 1], geometry.HILL_L)
+    dx = np.mod(x - xs + 0.5 * geometry.HILL_L, geometry.HILL_L) - 0.5 * geometry.HILL_L
     m = np.abs(dx) < dr
-    return m, np.clip(((a[m, 3] - zw) / dr).astype(int), 0, nb - 1)
+    f = geometry.hill_floor(x[m])
+    hgt = (a[m, 3] - f) / (geometry.HILL_TOP - f) * (geometry.HILL_TOP - zw)
+    return m, hgt, np.clip((hgt / dr).astype(int), 0, nb - 1)
 
 
 def reference_at(rprof, s, hz):
@@ -127,9 +142,9 @@ def station_profiles(frames, dr, span, rprof=None):
         rowsum = np.zeros((nb, rows))
         rowcnt = np.zeros((nb, rows))
         for _, a in frames:
-            m, k = station_bins(a, xs, zw, nb, dr)
+            m, hgt, k = station_bins(a, xs, zw, nb, dr)
             r = np.clip((a[m, 2] / dr).astype(int), 0, rows - 1)
-            hp = (a[m, 3] - zw) / H
+            hp = hgt / H
             np.add.at(sums, k, a[m, 4])
             np.add.at(hsum, k, hp)
             np.add.at(cnt, k, 1)
