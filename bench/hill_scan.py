@@ -95,6 +95,11 @@ RUNS = {
     # in.hill's defaults unchanged: wallpull no, no background)
     "dr 2 mm, walls on the surface, background 0.002 Pa, tail 2 s": {
         "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "yes", "pextra": "background 0.002"},
+    # the bubble does not converge to the reference's: at 1.5 mm it is 2 mm's (0.87 / 3.74 H against 0.89 /
+    # 3.88; the reference at the probe's height 0.63 / 4.30). Shorter and later is what a larger viscosity
+    # gives; a sensitivity diagnostic, not a candidate (figures against the Re = 50 reference): nu 9 % lower
+    "dr 2 mm, walls on the surface, wallpull no, Re 55 diagnostic, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "Re": 55},
 }
 
 
