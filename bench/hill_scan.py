@@ -75,8 +75,8 @@ RUNS = {
                                                                 "walldepth": 0.0, "wallpull": "no"},
     # 2026-12-16 (session 10): wallpull no is a wall-only floor, so in the low pressure behind the crest the
     # fluid next to the floor feels its fluid neighbours' pull with nothing from the wall to balance it
-    # (2|p|/rho0 x |sum of grad W over the wall side|, about 1e-3 m/s^2 at |p| = 1e-3 Pa, 200 times the
-    # driving gradient). A background pressure shifts every pressure alike; the reference's pressure range
+    # (2|p|/rho0^2 x m |sum of grad W over the wall side|, about 4e-4 m/s^2 at |p| = 1e-3 Pa by
+    # tools/wall_corrugation.py, 100 times the driving gradient). A background pressure shifts every pressure alike; the reference's pressure range
     # is 2.1e-3 Pa (OpenFOAM's 252x128 field), so 0.005 Pa keeps it positive with 1/10 of the 0.05 Pa above
     "dr 2 mm, walls on the surface, background 0.005 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
                                                                       "walldepth": 0.0, "wallpull": "yes",

@@ -142,10 +142,9 @@ def test_station_heights_follow_the_floor_under_each_particle():
         first = (plain < dr) & np.isfinite(res)
         r = prof[s]["resid"]
         assert np.all(np.abs(r[np.isfinite(r)]) < 1e-12), s
-        if s in (0.5, 1.0, 8.0):
-            if s != 1.0:                           # (x/H = 1: under the reversed flow, the sign turns)
-                assert res[first].mean() > 0.01, (s, res[first].mean())
-        elif s != 0.05:                            # x/H = 0.05: flat to 3.19 mm from the crest, the window 3.4
+        if s in (0.5, 8.0):                        # (x/H = 1, sloped too: under the reversed flow, the sign turns)
+            assert res[first].mean() > 0.01, (s, res[first].mean())
+        elif s not in (0.05, 1.0):                 # x/H = 0.05: flat to 3.19 mm from the crest, the window 3.4
             assert np.allclose(hgt, plain, rtol=0, atol=1e-15), s
 
 
