@@ -29,6 +29,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "python"))
+from sph3d.cases.hill import first_bubble  # noqa: E402
 from sph3d.geometry import HILL_H, HILL_L, HILL_TOP, hill_floor  # noqa: E402
 
 NU = 1.0e-6
@@ -227,17 +228,7 @@ def analyse(work, nx, nz):
     dz = np.gradient(hill_floor(xw), xw)
     t = np.c_[1.0 / np.sqrt(1 + dz ** 2), dz / np.sqrt(1 + dz ** 2)]
     ut = Us[:, 0, 0] * t[:, 0] + Us[:, 0, 2] * t[:, 1]
-
-    def sign_changes(v):
-        # the first + to - change in the first half period (separation), then the first - to + (reattachment)
-        s_ = r_ = None
-        for i in range(nx - 1):
-            if v[i] > 0 >= v[i + 1] and s_ is None and xw[i] < 0.5 * HILL_L:
-                s_ = xw[i] + (xw[i + 1] - xw[i]) * v[i] / (v[i] - v[i + 1])
-            if s_ is not None and v[i] < 0 <= v[i + 1] and r_ is None:
-                r_ = xw[i] + (xw[i + 1] - xw[i]) * v[i] / (v[i] - v[i + 1])
-        return s_, r_
-    sep, reat = sign_changes(ut)
+    sep, reat = first_bubble(xw, ut)
     # the same sign changes a distance d off the floor (along its normal, interpolated in each column):
     # what a probe at that height reads (SPH's near-floor fluid sits about a spacing up)
     ct = 1.0 / np.sqrt(1 + dz ** 2)
@@ -245,7 +236,7 @@ def analyse(work, nx, nz):
     dn = (Cs[:, :, 2] - hill_floor(xw)[:, None]) * ct[:, None]
     at_height = {}
     for d in np.arange(1, 17) * 0.25e-3:
-        s_, r_ = sign_changes(np.array([np.interp(d, dn[j], utt[j]) for j in range(nx)]))
+        s_, r_ = first_bubble(xw, np.array([np.interp(d, dn[j], utt[j]) for j in range(nx)]))
         at_height["%.2f" % (d * 1e3)] = [None if s_ is None else s_ / HILL_H, None if r_ is None else r_ / HILL_H]
     # the crest's flow rate: U_b over 2.035 H
     crest = Us[0, :, 0]

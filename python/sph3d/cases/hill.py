@@ -249,6 +249,21 @@ def velocity_field(frames, dr):
             "u_over_Ub": [[None if not np.isfinite(v) else round(float(v), 5) for v in row] for row in u]}
 
 
+def first_bubble(x, v):
+    """Separation and reattachment (x, same units) of a near-wall velocity v
+    sampled at increasing x over a period: the first + to - change in the
+    first half period, then the first - to + after it (linear between
+    samples); None where there is none. The SPH's and the reference's
+    (tools/hill_reference.py) both."""
+    sep = reat = None
+    for i in range(len(x) - 1):
+        if sep is None and x[i] < 0.5 * geometry.HILL_L and v[i] > 0 >= v[i + 1]:
+            sep = x[i] + (x[i + 1] - x[i]) * v[i] / (v[i] - v[i + 1])
+        elif sep is not None and reat is None and v[i] < 0 <= v[i + 1]:
+            reat = x[i] + (x[i + 1] - x[i]) * v[i] / (v[i] - v[i + 1])
+    return sep, reat
+
+
 def wall_sign_changes(frames, dr):
     """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it,
     the binned tangential velocity, and that fluid's mean distance from the floor (m)."""
@@ -280,12 +295,7 @@ def wall_sign_changes(frames, dr):
     xc = (np.arange(nb) + 0.5) * dr
     ok = cnt > 0
     xc, ut = xc[ok], sums[ok] / cnt[ok]
-    sep = reat = None
-    for i in range(len(xc) - 1):
-        if sep is None and xc[i] < 0.5 * geometry.HILL_L and ut[i] > 0 >= ut[i + 1]:
-            sep = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
-        elif sep is not None and reat is None and ut[i] < 0 <= ut[i + 1]:
-            reat = xc[i] + (xc[i + 1] - xc[i]) * ut[i] / (ut[i] - ut[i + 1])
+    sep, reat = first_bubble(xc, ut)
     return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB), \
         (dsum / dcnt if dcnt else None)
 
@@ -359,11 +369,11 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     at = ref.get("sign_changes_at_height_mm")
     ref_at_probe = [None, None]
     if at and probe_d is not None:
-        hs = np.array(sorted(float(k) for k in at))
-        for k in (0, 1):
-            vals = np.array([np.nan if at["%.2f" % h][k] is None else at["%.2f" % h][k] for h in hs])
-            ref_at_probe[k] = float(np.interp(probe_d * 1e3, np.r_[0.0, hs],
-                                              np.r_[ref["separation_xH" if k == 0 else "reattachment_xH"], vals]))
+        rows = sorted((float(h), v) for h, v in at.items())    # heights in mm, [separation, reattachment]
+        hs = np.array([0.0] + [h for h, _ in rows])
+        for k, wall in enumerate((ref["separation_xH"], ref["reattachment_xH"])):
+            vals = [wall] + [np.nan if v[k] is None else v[k] for _, v in rows]
+            ref_at_probe[k] = float(np.interp(probe_d * 1e3, hs, vals))
     roof = roof_noslip(prof, dr)
     # steady_change: the residuals' change between the mean profiles of the
     # first and the second half of the last tenth (RMS over a station's bins,
