@@ -13,7 +13,8 @@ profile acts with) and whose zeros give the no-slip planes (in dr, negative
 below the floor / above the roof: slip); the particles' velocity noise (w rms);
 and tools/shear_stress.py's split of the shear stress across the planes 5, 7,
 17 and 19 dr between the pressure and the viscous terms (mean over the last 5
-frames and the 4 planes). Writes OUT/disorder.json and OUT/disorder.md.
+frames and the 4 planes), with the part of the pressure term that the fluid's
+mean pressure carries (every particle's pressure replaced by the mean). Writes OUT/disorder.json and OUT/disorder.md.
 
     /usr/bin/python3 bench/disorder_channel.py [--out docs/validation/poiseuille] [--workdir DIR] [--jobs 2]
                                                [--reanalyse]
@@ -83,12 +84,16 @@ def analyse(name, var, wd, wall_s):
                                1.2 * DR, nu, c0, 1000.0 * DR ** 3, (2, 4, slice(5, 8), 8))
     sp = np.mean([v[0][0] for v in split.values()])
     sv = np.mean([v[0][1] for v in split.values()])
+    spm = np.mean([v[0][2] for v in split.values()])
+    pm = np.mean([v[0][3] for v in split.values()])
     dev = (z - z0) / DR - np.round((z - z0) / DR)
     return {"name": name, "variables": var, "Re": UB * H / nu, "c0_over_umax": cfac,
             "force_over_exact": F / F_exact, "nu_eff_over_nu": -F / (2.0 * q[0]) / nu,
             "noslip_floor_dr": roots[0] / DR, "noslip_roof_dr": (H - roots[1]) / DR,
             "w_rms_over_Ub": float(np.std(w)) / UB, "layer_offset_rms_dr": float(np.std(dev)),
-            "pressure_term_stress": float(sp), "viscous_term_stress": float(sv), "loop_s": wall_s}
+            "pressure_term_stress": float(sp), "viscous_term_stress": float(sv),
+            "pressure_term_stress_mean_p_part": float(spm), "mean_pressure_Pa": float(pm),
+            "mean_pressure_over_rho0_Ub2": float(pm) / (1000.0 * UB ** 2), "loop_s": wall_s}
 
 
 def one(args):
@@ -102,13 +107,15 @@ def one(args):
 
 def table(rows):
     out = ["| run | F / exact | nu_eff / nu | no-slip planes (dr outside floor / roof) | w rms (U_b) | "
-           "layer offset rms (dr) | shear stress: pressure term / viscous term (rho0 nu dU/dz) |",
-           "|---|---|---|---|---|---|---|"]
+           "layer offset rms (dr) | shear stress: pressure term / viscous term (rho0 nu dU/dz) | "
+           "the mean pressure's part of the pressure term | mean pressure (rho0 U_b^2) |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f"| {r['name']} | {r['force_over_exact']:.3f} | {r['nu_eff_over_nu']:.3f} | "
                    f"{-r['noslip_floor_dr']:+.2f} / {-r['noslip_roof_dr']:+.2f} | {r['w_rms_over_Ub']:.4f} | "
                    f"{r['layer_offset_rms_dr']:.3f} | {r['pressure_term_stress']:+.3f} / "
-                   f"{r['viscous_term_stress']:.3f} |")
+                   f"{r['viscous_term_stress']:.3f} | {r['pressure_term_stress_mean_p_part']:+.3f} | "
+                   f"{r['mean_pressure_over_rho0_Ub2']:+.4f} |")
     return "\n".join(out) + "\n"
 
 

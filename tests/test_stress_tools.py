@@ -64,5 +64,19 @@ def test_shear_stress_on_the_lattice():
     tau = 1000.0 * nu * gamma * area
     p = 1000.0 * c0 ** 2 / 7.0 * ((1.0 + 1.0e-3) ** 7 - 1.0)
     assert abs(sp) < 1e-12 * p * area
+    # the same pressures given directly (the mean-pressure split's path) give the same force,
+    # and a sheared copy of the lattice (x += 0.2 z: an anisotropic arrangement) at that uniform
+    # pressure carries shear stress (the arrangement's part, which the split isolates), opposite
+    # in sign for the opposite shear
+    sp2, _ = shear_stress.plane_stress(pos, vel, rho, m, above, below, box, h, nu, c0, p=np.full(len(pos), p))
+    assert abs(sp2 - sp) < 1e-12 * p * area
+    sheared = []
+    for s in (0.2, -0.2):
+        q = pos.copy()
+        q[:, 0] = np.mod(q[:, 0] + s * q[:, 2], box[0, 1])
+        sheared.append(shear_stress.plane_stress(q, vel, rho, m, above, below, box, h, nu, c0,
+                                                 p=np.full(len(pos), p))[0])
+    assert abs(sheared[0]) > 1e-6 * p * area     # round-off is 1e-12 (above); a kernel sum off a mirror-symmetric lattice is not
+    np.testing.assert_allclose(sheared[1], -sheared[0], rtol=1e-9)
     # the viscous term divides by the particles' rho (1.001 rho0), the nominal stress has rho0
     np.testing.assert_allclose(sv / tau, 20.0 / k_lattice(1.2) / (1.0 + 1.0e-3), rtol=1e-9)

@@ -47,12 +47,18 @@ def frames(path, last):
     return out
 
 
-def plane_stress(pos, vel, rho, m, above, below, box, h, nu, c0, rho0=1000.0, K=20.0, eta=0.1):
-    """(pressure-term, viscous-term) x-force per area that `below` gives `above` (index arrays)."""
+def pressure(rho, c0, rho0=1000.0):
+    """Eq. (2) without a background pressure (in.hill's and in.poiseuille's)."""
+    return rho0 * c0 ** 2 / 7.0 * ((rho / rho0) ** 7 - 1.0)
+
+
+def plane_stress(pos, vel, rho, m, above, below, box, h, nu, c0, rho0=1000.0, K=20.0, eta=0.1, p=None):
+    """(pressure-term, viscous-term) x-force that `below` gives `above` (index arrays); p: the
+    particles' pressures in the pressure term (default: Eq. 2 from rho)."""
     L = box[:, 1] - box[:, 0]
     cut2 = (2.5 * h) ** 2
-    B = rho0 * c0 ** 2 / 7.0
-    p = B * ((rho / rho0) ** 7 - 1.0)
+    if p is None:
+        p = pressure(rho, c0, rho0)
     ni = [int(np.ceil(2.5 * h / L[d])) for d in (0, 1)]
     fp = fv = 0.0
     for i in range(-ni[0], ni[0] + 1):
@@ -72,7 +78,10 @@ def plane_stress(pos, vel, rho, m, above, below, box, h, nu, c0, rho0=1000.0, K=
 
 
 def split(fr, fluid_sel, xsel, planes, dr, h, nu, c0, m, cols, rho0=1000.0):
-    """Per plane: the mean and spread over the frames of both terms over rho0 nu dU/dz."""
+    """Per plane: the mean and spread over the frames of both terms over rho0 nu dU/dz, and
+    of the part of the pressure term that the fluid's mean pressure P carries (every p
+    replaced by P: the arrangement's anisotropy times P; the rest is the pressures'
+    differences from P); with the mean of P (Pa) over the frames."""
     ix, iz, iv, ir = cols
     res = {c: [] for c in planes}
     for box, a in fr:
@@ -87,8 +96,10 @@ def split(fr, fluid_sel, xsel, planes, dr, h, nu, c0, m, cols, rho0=1000.0):
             above = np.flatnonzero(fl & inx & (pos[:, 2] > c) & (pos[:, 2] < c + 2.5 * h))
             below = np.flatnonzero(fl & (pos[:, 2] < c) & (pos[:, 2] > c - 2.5 * h))
             sp, sv = plane_stress(pos, vel, rho, m, above, below, box, h, nu, c0, rho0)
+            pm = float(np.mean(pressure(rho[fl], c0, rho0)))
+            spm, _ = plane_stress(pos, vel, rho, m, above, below, box, h, 0.0, c0, rho0, p=np.full(len(rho), pm))
             tau = rho0 * nu * dudz * area
-            res[c].append((sp / tau, sv / tau))
+            res[c].append((sp / tau, sv / tau, spm / tau, pm))
     return {c: (np.mean(v, axis=0), np.std(v, axis=0)) for c, v in res.items()}
 
 
@@ -129,7 +140,8 @@ def main():
           f"rho0 nu dU/dz, mean (sd) over {len(fr)} frames")
     for c, (m_, s_) in out.items():
         print(f"  plane z = {c / unit:.3g} {'dr' if a.case == 'channel' else 'H'}: pressure term {m_[0]:+.3f} "
-              f"({s_[0]:.3f}), viscous term {m_[1]:+.3f} ({s_[1]:.3f}), sum {m_[0] + m_[1]:.3f}")
+              f"({s_[0]:.3f}), viscous term {m_[1]:+.3f} ({s_[1]:.3f}), sum {m_[0] + m_[1]:.3f}; of the pressure "
+              f"term, the mean pressure's part {m_[2]:+.3f} ({s_[2]:.3f}) at P = {m_[3]:.3g} Pa")
 
 
 if __name__ == "__main__":
