@@ -100,6 +100,30 @@ RUNS = {
     # gives; a sensitivity diagnostic, not a candidate (figures against the Re = 50 reference): nu 9 % lower
     "dr 2 mm, walls on the surface, wallpull no, Re 55 diagnostic, tail 2 s": {
         "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "Re": 55},
+    # 2026-12-16 (session 11): the excess is the pressure term's. On the channel started from disordered
+    # particles (in.poiseuille -var jitter 0.25, Re 50, c0 = 20 u_max, ddiff 0.05: the hill's settings) the
+    # pressure term of Eq. (8) carries a shear stress of 0.12-0.16 rho nu dU/dz that the lattice does not
+    # (tools/shear_stress.py); the density diffusion damps it (0.06-0.09 at ddiff 0.2). The tail dump
+    # carries rho from this session on, for the same split on the hill
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.1, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.1, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    # the channel's pressure-term stress falls with c0 too (c0 = 5, 10, 20 u_max: +0.5, +14, +22 % drag at
+    # ddiff 0); the paper's criterion c0 >= 10 U_max allows 0.027 m/s here (15 U_b; the largest bin velocity
+    # is 1.36 U_b), and twice the diffusion
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, c0 0.027, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.2, "c0": 0.027, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.4, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.4, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    # 2026-12-20 (session 12): ddiff 0.2 the deck's default (0.4 no better, less steady); its convergence
+    # with dr (the 2-mm row is the one above)
+    "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
+        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    "dr 2.52 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
+        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
+        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
 }
 
 
