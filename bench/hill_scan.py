@@ -124,6 +124,8 @@ RUNS = {
         "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
     "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
         "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+    # (results: the stations 0.037 / 0.027 / 0.022 / 0.025 U_b from 3.5 to 1.5 mm, the coarser two not steady;
+    # the bubble's rear at 4.0 H at 2 and 1.5 mm: docs/validation/README.md, sessions 11-12)
 }
 
 
