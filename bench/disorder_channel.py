@@ -22,7 +22,6 @@ mean pressure carries (every particle's pressure replaced by the mean). Writes O
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -35,7 +34,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(ROOT / "tools"))
 
-from sph3d import lammps_log  # noqa: E402
+from sph3d import lammps_log, provenance  # noqa: E402
 from sph3d.run import EXAMPLES, run_deck  # noqa: E402
 import shear_stress  # noqa: E402
 
@@ -61,10 +60,6 @@ RUNS = [
 ]
 
 
-def last_frames(path, n):
-    return shear_stress.frames(path, n)
-
-
 def analyse(name, var, wd, wall_s):
     nu = var["nu"]
     cfac = var.get("cfac", 10)
@@ -72,10 +67,10 @@ def analyse(name, var, wd, wall_s):
     th_cols, th = lammps_log.thermo(wd / "log.lammps")
     F = float(np.mean(th[int(0.8 * len(th)):, th_cols.index("f_drive[1]")]))    # as validate poiseuille
     F_exact = 12.0 * nu * UB / H ** 2
-    fr = last_frames(wd / "poiseuille.dump", 5)
-    box, a = fr[-1]
+    fr = shear_stress.frames(wd / "poiseuille.dump", 5)
+    _, a = fr[-1]
     fl = a[:, 1] == 1
-    z, u, w = a[fl, 4] - box[2, 0] * 0.0, a[fl, 5], a[fl, 7]
+    z, u, w = a[fl, 4], a[fl, 5], a[fl, 7]
     zw = a[a[:, 1] == 2, 4]
     z0 = zw.min()                  # the floor's wall layer
     q = np.polyfit(z - z0, u, 2)
@@ -131,8 +126,7 @@ def main():
     root = Path(a.workdir)
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(one, [(n, v, root) for n, v in RUNS]))
-    cpu = subprocess.run(["sh", "-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"], capture_output=True,
-                         text=True).stdout.strip()
+    cpu = provenance.machine()["cpu"]
     res = {"case": "poiseuille on disordered particles", "N": N, "date": time.strftime("%Y-%m-%d"),
            "machine": f"{cpu}, {a.jobs} runs at a time on 1 rank each", "runs": rows}
     out = Path(a.out)

@@ -64,6 +64,18 @@ def test_closed_form():
     assert sph3d.kernel_W(0.0, h) == pytest.approx(14.375 * SIGMA3 / h ** 3, rel=1e-15)
 
 
+def test_numpy_kernel_is_the_library_one():
+    # sph3d.analysis's vectorised W and dW/dr (the tools' and the analyses' kernel) against the C kernel the
+    # pair style uses, over the support and past it: the same polynomials, so round-off only (1e-13)
+    from sph3d import analysis
+    h = 0.8
+    q = np.linspace(0.0, 3.0, 601)
+    np.testing.assert_allclose(analysis.kernel_W(q * h, h), [sph3d.kernel_W(v * h, h) for v in q],
+                               rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(analysis.kernel_dWdr(q * h, h), [sph3d.kernel_dWdr(v * h, h) for v in q],
+                               rtol=1e-13, atol=1e-14)
+
+
 def test_compact_support():
     h = 1.3
     for r in (2.5 * h, 2.5 * h * (1 + 1e-12), 3 * h, 10 * h):

@@ -26,25 +26,20 @@ arrangement carries part of its shear stress through the pressure term.)
 """
 
 import argparse
+import collections
 import sys
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from viscous_operator import kernel  # noqa: E402
+from viscous_operator import kernel, read_data  # noqa: E402  (it puts python/ on the path)
+from sph3d.vtk import read_frames  # noqa: E402
 
 
 def frames(path, last):
     """The last `last` frames of a LAMMPS text dump: (box 3x2, columns array) each."""
-    lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
-    out = []
-    for i in starts[-last:]:
-        n = int(lines[i - 5])
-        box = np.array([[float(v) for v in lines[i - 3 + k].split()[:2]] for k in range(3)])
-        out.append((box, np.array([l.split() for l in lines[i + 1:i + 1 + n]], dtype=float)))
-    return out
+    return [(f["box"], f["data"]) for f in collections.deque(read_frames(path), maxlen=last)]
 
 
 def pressure(rho, c0, rho0=1000.0):
@@ -123,8 +118,8 @@ def main():
     else:
         H = 0.028
         rd = Path(a.path)
-        head = (rd / "hill.data").read_text().splitlines()
-        mass = [float(l.split()[1]) for l in head[head.index("Masses") + 2:head.index("Masses") + 4]]
+        _, masses, _ = read_data(rd / "hill.data")
+        mass = [masses[1], masses[2]]
         dr = round((mass[1] / 1000.0) ** (1 / 3), 9)
         h, nu, c0 = 1.2 * dr, a.nu or 1.785e-3 * H / 50, a.c0 or 0.036
         planes = [c * H for c in (a.planes or (0.3, 0.5, 2.3, 2.6))]

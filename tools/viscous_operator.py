@@ -32,18 +32,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from sph3d.analysis import kernel_dWdr, kernel_W  # noqa: E402
 from sph3d.cases.hill import read_frames  # noqa: E402
-
-SIGMA3 = 1.0 / (20.0 * np.pi)
 
 
 def kernel(r, h):
     """W and W'(r)/r of the M5 kernel (support 2.5 h), src/SPH3D/sph3d_kernel.h."""
-    q = r / h
-    a, b, c = (np.maximum(s - q, 0.0) for s in (2.5, 1.5, 0.5))
-    w = SIGMA3 * (a ** 4 - 5 * b ** 4 + 10 * c ** 4) / h ** 3
-    dw = SIGMA3 * (-4 * a ** 3 + 20 * b ** 3 - 40 * c ** 3) / h ** 4
-    return w, dw / np.maximum(r, 1e-12 * h)
+    return kernel_W(r, h), kernel_dWdr(r, h) / np.maximum(r, 1e-12 * h)
 
 
 def read_data(path):

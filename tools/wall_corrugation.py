@@ -18,17 +18,13 @@ accelerations (docs/validation/README.md, the hill, session 10).
 """
 
 import argparse
+import sys
+from pathlib import Path
 
 import numpy as np
 
-SIGMA3 = 1.0 / (20.0 * np.pi)
-
-
-def dwdr(r, h):
-    """dW/dr of the M5 kernel (support 2.5 h), src/SPH3D/sph3d_kernel.h."""
-    q = r / h
-    pos = lambda x: np.maximum(x, 0.0)  # noqa: E731
-    return SIGMA3 * (-4 * pos(2.5 - q) ** 3 + 20 * pos(1.5 - q) ** 3 - 40 * pos(0.5 - q) ** 3) / h ** 4
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from sph3d.analysis import kernel_dWdr as dwdr  # noqa: E402  (the M5 kernel's dW/dr, src/SPH3D/sph3d_kernel.h)
 
 
 def wall_force(pos, dr, h, P=1.0, rho0=1000.0, layers=4):

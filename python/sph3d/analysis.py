@@ -109,6 +109,15 @@ def kernel_W(r, h):
     return (a ** 4 - 5.0 * b ** 4 + 10.0 * c ** 4) / (20.0 * np.pi * h ** 3)
 
 
+def kernel_dWdr(r, h):
+    """dW/dr of the same kernel (numpy, vectorised; 0 beyond the support)."""
+    q = np.asarray(r, dtype=float) / h
+    a = np.maximum(2.5 - q, 0.0)
+    b = np.maximum(1.5 - q, 0.0)
+    c = np.maximum(0.5 - q, 0.0)
+    return (-4.0 * a ** 3 + 20.0 * b ** 3 - 40.0 * c ** 3) / (20.0 * np.pi * h ** 4)
+
+
 def free_surface_height(pos, vol, x0, y0, h, zlo, zhi, mode="integral"):
     """Height of the free surface on the vertical line through (x0, y0) from
     fluid particles (positions ``pos``, volumes m/rho ``vol``): the definitions
