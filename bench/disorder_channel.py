@@ -60,6 +60,40 @@ RUNS = [
 ]
 
 
+# 2026-12-20 (session 13): pair_style sph3d transport P_b (the transport velocity), P_b as a fraction of
+# rho0 c0^2 (c0 = cfac x 1.5 U_b); with the plain scheme's rows it is compared with. `--transport` runs
+# these and writes OUT/transport.json and OUT/transport.md
+TRANSPORT_RUNS = [
+    ("Re 50, disordered", {"nu": 0.04, "tend": 60, "jitter": 0.25}),
+    ("Re 50, disordered, transport 0.005 rho0 c0^2", {"nu": 0.04, "tend": 60, "jitter": 0.25,
+                                                     "extra": "transport 1125"}),
+    ("Re 50, disordered, transport 0.02 rho0 c0^2", {"nu": 0.04, "tend": 60, "jitter": 0.25,
+                                                    "extra": "transport 4500"}),
+    ("Re 50, disordered, transport 0.1 rho0 c0^2", {"nu": 0.04, "tend": 60, "jitter": 0.25,
+                                                   "extra": "transport 22500"}),
+    ("Re 50, disordered, transport 1 rho0 c0^2", {"nu": 0.04, "tend": 60, "jitter": 0.25,
+                                                 "extra": "transport 225000"}),
+    ("Re 50, disordered, c0 = 20 u_max, ddiff 0.2", {"nu": 0.04, "tend": 60, "jitter": 0.25, "cfac": 20,
+                                                     "extra": "ddiff 0.2"}),
+    ("Re 50, disordered, c0 = 20 u_max, ddiff 0.2, transport 0.005 rho0 c0^2",
+     {"nu": 0.04, "tend": 60, "jitter": 0.25, "cfac": 20, "extra": "ddiff 0.2 transport 4500"}),
+    ("Re 50, disordered, c0 = 20 u_max, ddiff 0.2, transport 0.02 rho0 c0^2",
+     {"nu": 0.04, "tend": 60, "jitter": 0.25, "cfac": 20, "extra": "ddiff 0.2 transport 18000"}),
+]
+
+
+def profile_rms(fr):
+    """The RMS over the 23 layers k dr (k = 1..23) of the layer-mean u of the last 3 frames against
+    the exact 6 U_b z (H - z)/H^2 (walls at z = 0 and H, the wall layers)."""
+    prof = []
+    for _, a in fr[-3:]:
+        fl = a[:, 1] == 1
+        k = np.clip(np.round(a[fl, 4] / DR).astype(int), 1, N - 1)
+        prof.append([a[fl, 5][k == j].mean() for j in range(1, N)])
+    z = np.arange(1, N) * DR
+    return float(np.sqrt(np.mean((np.mean(prof, axis=0) - 6.0 * UB * z * (H - z) / H ** 2) ** 2)))
+
+
 def analyse(name, var, wd, wall_s):
     nu = var["nu"]
     cfac = var.get("cfac", 10)
@@ -88,7 +122,8 @@ def analyse(name, var, wd, wall_s):
             "w_rms_over_Ub": float(np.std(w)) / UB, "layer_offset_rms_dr": float(np.std(dev)),
             "pressure_term_stress": float(sp), "viscous_term_stress": float(sv),
             "pressure_term_stress_mean_p_part": float(spm), "mean_pressure_Pa": float(pm),
-            "mean_pressure_over_rho0_Ub2": float(pm) / (1000.0 * UB ** 2), "loop_s": wall_s}
+            "mean_pressure_over_rho0_Ub2": float(pm) / (1000.0 * UB ** 2), "loop_s": wall_s,
+            "profile_rms_vs_exact_over_Ub": profile_rms(fr) / UB}
 
 
 def one(args):
@@ -96,21 +131,29 @@ def one(args):
     wd = root / name.replace(" ", "_").replace(",", "").replace("/", "").replace("^", "").replace("=", "")
     if not REANALYSE:
         run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, variables={"N": N, **var}, nprocs=1,
-                 tend=var["tend"], progress=False)
-    return analyse(name, var, wd, lammps_log.loop(wd / "log.lammps")["loop_s"])
+                 tend=var["tend"], progress=False, check=False)
+    try:
+        return analyse(name, var, wd, lammps_log.loop(wd / "log.lammps")["loop_s"])
+    except Exception as e:    # a run that stopped (a blow-up): recorded with the end of its log
+        tail = (wd / "log.lammps").read_text()[-400:] if (wd / "log.lammps").exists() else str(e)[-400:]
+        return {"name": name, "variables": var, "failed": tail}
 
 
 def table(rows):
     out = ["| run | F / exact | nu_eff / nu | no-slip planes (dr outside floor / roof) | w rms (U_b) | "
            "layer offset rms (dr) | shear stress: pressure term / viscous term (rho0 nu dU/dz) | "
-           "the mean pressure's part of the pressure term | mean pressure (rho0 U_b^2) |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           "the mean pressure's part of the pressure term | mean pressure (rho0 U_b^2) | profile RMS vs exact (U_b) |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        if "failed" in r:
+            out.append(f"| {r['name']} | stopped: {' '.join(r['failed'].split())[-160:]} ||||||||||")
+            continue
+        prof = "%.4f" % r["profile_rms_vs_exact_over_Ub"] if "profile_rms_vs_exact_over_Ub" in r else "-"
         out.append(f"| {r['name']} | {r['force_over_exact']:.3f} | {r['nu_eff_over_nu']:.3f} | "
                    f"{-r['noslip_floor_dr']:+.2f} / {-r['noslip_roof_dr']:+.2f} | {r['w_rms_over_Ub']:.4f} | "
                    f"{r['layer_offset_rms_dr']:.3f} | {r['pressure_term_stress']:+.3f} / "
                    f"{r['viscous_term_stress']:.3f} | {r['pressure_term_stress_mean_p_part']:+.3f} | "
-                   f"{r['mean_pressure_over_rho0_Ub2']:+.4f} |")
+                   f"{r['mean_pressure_over_rho0_Ub2']:+.4f} | {prof} |")
     return "\n".join(out) + "\n"
 
 
@@ -120,20 +163,23 @@ def main():
     ap.add_argument("--workdir", default="/tmp/sph3d-disorder")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--reanalyse", action="store_true", help="the runs in WORKDIR again, without running them")
+    ap.add_argument("--transport", action="store_true", help="the transport-velocity runs (TRANSPORT_RUNS), "
+                    "written to OUT/transport.json and OUT/transport.md")
     a = ap.parse_args()
     global REANALYSE
     REANALYSE = a.reanalyse
     root = Path(a.workdir)
     with ThreadPoolExecutor(a.jobs) as ex:
-        rows = list(ex.map(one, [(n, v, root) for n, v in RUNS]))
+        rows = list(ex.map(one, [(n, v, root) for n, v in (TRANSPORT_RUNS if a.transport else RUNS)]))
     cpu = provenance.machine()["cpu"]
     res = {"case": "poiseuille on disordered particles", "N": N, "date": time.strftime("%Y-%m-%d"),
            "machine": f"{cpu}, {a.jobs} runs at a time on 1 rank each", "runs": rows}
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "disorder.json").write_text(json.dumps(res, indent=1) + "\n")
-    (out / "disorder.md").write_text(f"# The channel on disordered particles ({res['date']}, bench/disorder_channel.py)\n\n"
-                                    + table(rows))
+    stem, title = ("transport", "with the transport velocity ") if a.transport else ("disorder", "")
+    (out / f"{stem}.json").write_text(json.dumps(res, indent=1) + "\n")
+    (out / f"{stem}.md").write_text(f"# The channel on disordered particles {title}({res['date']}, "
+                                    f"bench/disorder_channel.py{' --transport' if a.transport else ''})\n\n" + table(rows))
     print(table(rows))
 
 

@@ -126,6 +126,12 @@ RUNS = {
         "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
     # (results: the stations 0.037 / 0.027 / 0.022 / 0.025 U_b from 3.5 to 1.5 mm, the coarser two not steady;
     # the bubble's rear at 4.0 H at 2 and 1.5 mm: docs/validation/README.md, sessions 11-12)
+    # 2026-12-20 (session 13): the transport velocity (pair_style sph3d transport P_b), P_b = 0.005 rho0 c0^2
+    # = 0.0065 Pa: the strength that on the disordered channel at c0 = 20 u_max and ddiff 0.2 lowered the
+    # pressure term's stress (0.072 -> 0.045) without spoiling the profile (0.02 rho0 c0^2 spoiled it;
+    # docs/validation/poiseuille/transport.md)
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
 }
 
 

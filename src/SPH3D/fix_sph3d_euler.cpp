@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -166,6 +167,10 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
     hi[d] = domain->boundary[d][1] == 1 ? domain->boxhi[d] : HUGE_VAL;
   }
   int bad = -1;
+  // transport P_b (pair_sph3d_transport.cpp): r moves with u~ = u + du, du = dt F_b/m
+  double **du = pair->transport_on() ? pair->transport_shift() : nullptr;
+  const std::vector<double> &fb = pair->transport_force();
+  const bool have_fb = du && fb.size() >= 3 * (size_t) nlocal;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
@@ -173,9 +178,16 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
     v[i][0] += dtm * f[i][0];
     v[i][1] += dtm * f[i][1];
     v[i][2] += dtm * f[i][2];
-    x[i][0] += dtl * v[i][0];
-    x[i][1] += dtl * v[i][1];
-    x[i][2] += dtl * v[i][2];
+    if (du) {
+      for (int k = 0; k < 3; k++) du[i][k] = have_fb ? dtm * fb[3 * i + k] : 0.0;
+      x[i][0] += dtl * (v[i][0] + du[i][0]);
+      x[i][1] += dtl * (v[i][1] + du[i][1]);
+      x[i][2] += dtl * (v[i][2] + du[i][2]);
+    } else {
+      x[i][0] += dtl * v[i][0];
+      x[i][1] += dtl * v[i][1];
+      x[i][2] += dtl * v[i][2];
+    }
     // guards: one sum (non-finite if any term is) and six comparisons
     if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + rho[i]) ||
         x[i][0] < lo[0] || x[i][0] > hi[0] || x[i][1] < lo[1] || x[i][1] > hi[1] || x[i][2] < lo[2] ||

@@ -32,7 +32,7 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   single_enable = 0;
   one_coeff = 0;
   no_virial_fdotr_compute = 1;    // the virial is tallied per pair (ev_tally)
-  comm_forward = 1;               // rho
+  comm_forward = 3;               // rho; or transport's u~ - u
   comm_reverse = 3;               // drho; or the three sums of wallrho extrapolate
   // compute pair sph3d: pairs within the support in the last force computation,
   // entries of the pair list, own-list builds, seconds spent building it, and the
@@ -90,6 +90,7 @@ void PairSPH3D::allocate()
                       [wall noslip|slip] [walltension no|yes] [wallpull yes|no] [cavitation P]
                       [densitybound W H|none] [intrusion error|ignore]
                       [wallrho continuity|extrapolate] [simd auto|portable|avx2|avx512]
+                      [transport P_b]
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::settings(int narg, char **arg)
@@ -165,6 +166,11 @@ void PairSPH3D::settings(int narg, char **arg)
       p.background = utils::numeric(FLERR, val, false, lmp);
       if (!(p.background >= 0.0))
         error->all(FLERR, "pair_style sph3d: background pressure must be >= 0, got {}", val);
+    } else if (key == "transport") {
+      p.transport = utils::numeric(FLERR, val, false, lmp);
+      if (!(p.transport >= 0.0))
+        error->all(FLERR, "pair_style sph3d: transport P_b (the background pressure of the transport velocity) "
+                   "must be >= 0, got {}", val);
     } else if (key == "simd") {
       // the vector path of the hot loops (sph3d_simd.h); not in restart files: it is the machine's
       const int path = simd_parse(val);
@@ -280,7 +286,7 @@ std::vector<Field> setting_fields(Params &p)
   return {d(p.h),         d(p.kvisc),     d(p.eta),        i(p.kvisc_user),   i(p.viscosity),
           i(p.ordered),   d(p.background), d(p.avisc),     d(p.ddiff),        i(p.ddiff_form),
           i(p.wall_slip), i(p.wall_tension), d(p.cavitation), i(p.has_cavitation),
-          d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion), i(p.wall_rho), i(p.wall_nopull)};
+          d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion), i(p.wall_rho), i(p.wall_nopull), d(p.transport)};
 }
 std::vector<Field> type_fields(Params &p, int t)
 {

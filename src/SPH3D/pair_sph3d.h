@@ -7,6 +7,7 @@
      pair_sph3d_init.cpp        init_style and its checks
      pair_sph3d_continuity.cpp  Eq. (7) (and Eq. 13), the density update, rho/drho communication
      pair_sph3d_force.cpp       Eq. (2) per particle, Eq. (8), the table of force loops
+     pair_sph3d_transport.cpp   transport P_b: the transport velocity and its terms
      sph3d_pair_terms.h         the terms of one pair (W'(r)/r, Eq. 7, Eq. 8)
      sph3d_half_list.*          SPH3D's own fluid-centred half list
      sph3d_simd.*               the hot inner loops on the vector path picked at run time
@@ -75,6 +76,12 @@ class PairSPH3D : public Pair {
   void density_extremes(int groupbit, double *ext) const;    // ext widened to the present densities
   // EOS pressure of owned and ghost particles, from the last force computation
   const double *particle_pressure() const { return press; }
+  // transport P_b (pair_sph3d_transport.cpp): the particles' shift du = u~ - u (3 per particle, owned
+  // and ghost; set by fix sph3d/euler, zero for boundary particles), and the force of the uniform
+  // pressure P_b on each owned particle from the last force computation (empty before one)
+  int transport_on() const { return par.transport > 0.0; }
+  double **transport_shift() const;
+  const std::vector<double> &transport_force() const { return tforce; }
   // the scene's gravity (fix gravity's vector, zero without one), after init
   const double *gravity() const { return gvec ? gvec : gzero; }
 
@@ -91,10 +98,19 @@ class PairSPH3D : public Pair {
   void density_beyond_bound(int i);
   // wallrho extrapolate: the boundary particles' densities from the fluid around them
   std::vector<double> wsum;    // per particle (owned + ghost): sum W, sum p W, sum rho g.(r_b - r_f) W
-  int reverse_stage;           // what pack/unpack_reverse_comm carry: 0 drho, 1 wsum
+  int reverse_stage;           // what pack/unpack_reverse_comm carry: 0 drho, 1 wsum, 2 tforce
+  int forward_stage = 0;       // what pack/unpack_forward_comm carry: 0 rho, 1 transport's du
   std::vector<int> bpairs;     // the own list's (boundary, fluid) pairs, and the build they are of
   bigint bpairs_built = -1;
   void extrapolate_boundary_density(int groupbit);
+  // transport P_b
+  int tdu_index = -1;             // atom->darray index of du (fix property/atom, made by init_style)
+  std::vector<double> tforce;     // 3 per particle (owned + ghost)
+  std::vector<double> vsave;      // the velocities while continuity() reads u~
+  void transport_init();
+  void transport_begin_continuity();    // du to the ghosts, v -> u~ = v + du
+  void transport_end_continuity();      // v back
+  void transport_terms(const SPH3D::PairList &, int mode);
   std::vector<char> fluid_type;              // per type: 1 if fluid (for the own list)
   std::vector<double> intrusion2;            // per type: (0.75 spacing)^2 for fictitious types, else 0
   std::vector<double> no_intrusion;          // per type: 0 (the builds that do not check)

@@ -48,7 +48,9 @@ void PairSPH3D::continuity()
       {&PairSPH3D::continuity_loop<2, 0>, &PairSPH3D::continuity_loop<2, 1>, &PairSPH3D::continuity_loop<2, 2>},
       {&PairSPH3D::continuity_loop<3, 0>, &PairSPH3D::continuity_loop<3, 1>, &PairSPH3D::continuity_loop<3, 2>}};
   if (mode == FULL_ORDERED) sort_neighbors();
+  if (transport_on()) transport_begin_continuity();    // Eq. (7) from u~ (pair_sph3d_transport.cpp)
   (this->*loops[mode][dd])(L);
+  if (transport_on()) transport_end_continuity();
   if (mode == OWN_SUPPORT) {
     support.step = update->ntimestep;
     support.build = own_built;
@@ -330,6 +332,12 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
 
 int PairSPH3D::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
+  if (forward_stage == 1) {    // transport's du (a velocity: no periodic shift)
+    double **du = atom->darray[tdu_index];
+    for (int i = 0; i < n; i++)
+      for (int k = 0; k < 3; k++) buf[3 * i + k] = du[list_[i]][k];
+    return 3 * n;
+  }
   const double *rho = atom->rho;
   for (int i = 0; i < n; i++) buf[i] = rho[list_[i]];
   return n;
@@ -337,14 +345,21 @@ int PairSPH3D::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*
 
 void PairSPH3D::unpack_forward_comm(int n, int first, double *buf)
 {
+  if (forward_stage == 1) {
+    double **du = atom->darray[tdu_index];
+    for (int i = 0; i < n; i++)
+      for (int k = 0; k < 3; k++) du[first + i][k] = buf[3 * i + k];
+    return;
+  }
   double *rho = atom->rho;
   for (int i = 0; i < n; i++) rho[first + i] = buf[i];
 }
 
 int PairSPH3D::pack_reverse_comm(int n, int first, double *buf)
 {
-  if (reverse_stage == 1) {    // wallrho extrapolate's sums
-    for (int i = 0; i < 3 * n; i++) buf[i] = wsum[3 * (size_t) first + i];
+  if (reverse_stage == 1 || reverse_stage == 2) {    // wallrho extrapolate's sums, transport's F_b
+    const double *src = (reverse_stage == 1 ? wsum.data() : tforce.data()) + 3 * (size_t) first;
+    for (int i = 0; i < 3 * n; i++) buf[i] = src[i];
     return 3 * n;
   }
   const double *drho = atom->drho;
@@ -354,9 +369,10 @@ int PairSPH3D::pack_reverse_comm(int n, int first, double *buf)
 
 void PairSPH3D::unpack_reverse_comm(int n, int *list_, double *buf)
 {
-  if (reverse_stage == 1) {
+  if (reverse_stage == 1 || reverse_stage == 2) {
+    double *dst = reverse_stage == 1 ? wsum.data() : tforce.data();
     for (int i = 0; i < n; i++)
-      for (int k = 0; k < 3; k++) wsum[3 * (size_t) list_[i] + k] += buf[3 * i + k];
+      for (int k = 0; k < 3; k++) dst[3 * (size_t) list_[i] + k] += buf[3 * i + k];
     return;
   }
   double *drho = atom->drho;

@@ -103,6 +103,7 @@ void PairSPH3D::compute(int eflag, int vflag)
   if (mode == FULL_ORDERED) sort_neighbors();
   npairs = npips = 0;
   (this->*loops[mode][evflag ? 1 : 0][4 * visc + av])(lists());
+  if (transport_on()) transport_terms(lists(), mode);    // pair_sph3d_transport.cpp
 
   if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
     const PairList L = lists();

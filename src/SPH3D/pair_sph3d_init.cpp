@@ -86,6 +86,7 @@ void PairSPH3D::init_style()
   if (!own_list) ensure_boundary_exclusions();
   fill_unset_density();
   find_gravity();
+  transport_init();
 
   any_viscosity = 0;
   for (int i = 1; i <= ntypes; i++)

@@ -43,6 +43,9 @@ struct Params {
   // intrusion error|ignore: a fluid particle within 0.75 spacing of a fictitious one
   // (inside a wall) stops the run, checked at each build of the own list
   int intrusion = 1;
+  // transport P_b: the particles move with a transport velocity u~ = u + dt a_b, a_b the acceleration
+  // Eq. (8)'s pressure term gives a uniform pressure P_b (0: off; Adami, Hu and Adams 2013)
+  double transport = 0.0;
 
   // pair_coeff, per type 1..ntypes (index 0 unused)
   std::vector<int> kind;                   // Kind
