@@ -132,6 +132,13 @@ RUNS = {
     # docs/validation/poiseuille/transport.md)
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
         "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+    # its convergence with dr (the same P_b: c0 is 0.036 m/s at every dr)
+    "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
+        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+    "dr 2.52 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
+        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+    "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
+        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
 }
 
 

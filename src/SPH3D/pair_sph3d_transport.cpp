@@ -26,6 +26,7 @@
    migrates with its particle and is in restart files. */
 
 #include "pair_sph3d.h"
+#include "sph3d_simd.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -108,6 +109,13 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
   const bool full = (mode == FULL_ORDERED);
   const bool third = (mode == HALF_NEWTON_ON || mode == OWN_SUPPORT);
 
+  // OWN_SUPPORT: the entries continuity() found within the support, with r_ab and W'(r)/r from the
+  // force loop's geometry (sph3d_simd.cpp; its buffers, sized by the force loop of this step)
+  const ForceGeometryFn geometry = (mode == OWN_SUPPORT) ? force_geometry(simd_path) : nullptr;
+  int *const gj = sbuf.data();
+  const int maxnum = (mode == OWN_SUPPORT) ? half.max_entries() : 0;
+  double *const gx = cbuf.data(), *const gy = gx + maxnum, *const gz = gy + maxnum, *const gw = gz + maxnum;
+
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
@@ -115,12 +123,8 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
     const double *const ui = va + 3 * i, *const dui = du + 3 * i;
     const int *const jlist = L.firstneigh[i];
     const int jnum = L.numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= kc.cut2) continue;
-      const double dwr = grad_over_r(rsq, kc);    // grad_a w_ab = dwr r_ab
+    // the pair (i, j) within the support, r_ab = (dx, dy, dz), grad_a w_ab = dwr r_ab
+    auto pair = [&](int j, double dx, double dy, double dz, double dwr) {
       const double mij = mi * mass[type[j]], irj = irho[j];
       const double *const uj = va + 3 * j, *const duj = du + 3 * j;
       // the uniform pressure P_b through Eq. (8)'s pressure term: a central force
@@ -142,6 +146,18 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
         fb[3 * j] -= fpb * dx;
         fb[3 * j + 1] -= fpb * dy;
         fb[3 * j + 2] -= fpb * dz;
+      }
+    };
+    if (geometry) {
+      const int n = geometry(jlist, jnum, support.mask.data() + support.first[ii], xa, xi, yi, zi, kc, gj, gx, gy,
+                             gz, gw);
+      for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
+    } else {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
       }
     }
   }
