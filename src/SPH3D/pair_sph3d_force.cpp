@@ -280,20 +280,9 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
         }
       }
     };
-    if (LIST == OWN_SUPPORT) {
-      // the entries the continuity loop of this step found within the support (a
-      // bit each), in the list's order, their r_ab and W'(r)/r (sph3d_simd.cpp)
-      const int n = geometry(jlist, jnum, support.mask.data() + support.first[ii], xa, xi, yi, zi, kc, gj, gx, gy,
-                             gz, gw);
-      for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
-    } else {
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
-      }
-    }
+    // OWN_SUPPORT: the entries the continuity loop of this step found within the support (a bit each)
+    support_pairs(LIST == OWN_SUPPORT ? support.mask.data() + support.first[ii] : nullptr, geometry, jlist, jnum,
+                  xa, xi, yi, zi, kc, gj, gx, gy, gz, gw, pair);
     fa[3 * i] += fxi;
     fa[3 * i + 1] += fyi;
     fa[3 * i + 2] += fzi;

@@ -148,18 +148,8 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
         fb[3 * j + 2] -= fpb * dz;
       }
     };
-    if (geometry) {
-      const int n = geometry(jlist, jnum, support.mask.data() + support.first[ii], xa, xi, yi, zi, kc, gj, gx, gy,
-                             gz, gw);
-      for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
-    } else {
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
-      }
-    }
+    support_pairs(geometry ? support.mask.data() + support.first[ii] : nullptr, geometry, jlist, jnum, xa, xi, yi,
+                  zi, kc, gj, gx, gy, gz, gw, pair);
   }
   if (third) {
     reverse_stage = 2;

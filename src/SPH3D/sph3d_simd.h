@@ -19,6 +19,7 @@
 #ifndef SPH3D_SIMD_H
 #define SPH3D_SIMD_H
 
+#include "lmptype.h"    // NEIGHMASK
 #include "sph3d_pair_terms.h"
 
 #include <cstdint>
@@ -64,6 +65,29 @@ typedef int (*ForceGeometryFn)(const int *jlist, int jnum, const uint64_t *mask,
                                double yi, double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
                                double *dz, double *dwr);
 ForceGeometryFn force_geometry(int path);
+
+/* the pairs of one particle's list entries within the support, in the list's
+   order, each as pair(j, dx, dy, dz, W'(r)/r): with mask (the own list's
+   entries marked by the continuity loop of the step) through geometry into
+   the buffers g* (room for jnum each), else every entry with the distance test
+   (LAMMPS's lists). The force loop's and the transport pass's one traversal. */
+template <class PairFn>
+static inline void support_pairs(const uint64_t *mask, ForceGeometryFn geometry, const int *jlist, int jnum,
+                                 const double *xa, double xi, double yi, double zi, const PairConstants &kc,
+                                 int *gj, double *gx, double *gy, double *gz, double *gw, PairFn &&pair)
+{
+  if (mask) {
+    const int n = geometry(jlist, jnum, mask, xa, xi, yi, zi, kc, gj, gx, gy, gz, gw);
+    for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
+    return;
+  }
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
+  }
+}
 
 /* one row of cells of the own list's build: the candidates k0..k1-1 of the
    binned particles (SoA: bx, by, bz, atom its index, ~index for a fluid one)
