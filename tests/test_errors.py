@@ -191,6 +191,7 @@ NUMERIC = [
     ("pair_style", "pair_style sph3d 0.03 eta {v}"), ("pair_style", "pair_style sph3d 0.03 background {v}"),
     ("pair_style", "pair_style sph3d 0.03 avisc {v}"), ("pair_style", "pair_style sph3d 0.03 ddiff {v}"),
     ("pair_style", "pair_style sph3d 0.03 cavitation {v}"), ("pair_style", "pair_style sph3d 0.03 densitybound {v} 0.3"),
+    ("pair_style", "pair_style sph3d 0.03 transport {v}"),
     ("coeffs", "pair_coeff 1 1 fluid {v} 10 7 1e-6\npair_coeff 2 2 wall 1000 10 7"),
     ("coeffs", "pair_coeff 1 1 fluid 1000 {v} 7 1e-6\npair_coeff 2 2 wall 1000 10 7"),
     ("coeffs", "pair_coeff 1 1 fluid 1000 10 {v} 1e-6\npair_coeff 2 2 wall 1000 10 7"),
