@@ -119,6 +119,39 @@ def test_ordered_summation_is_bit_exact_with_transport(tmp_path):
     assert np.abs(out[1]["vx"]).max() > 0.0    # the particles moved
 
 
+def test_restart_keeps_the_shift(tmp_path):
+    """du is in restart files (the fix property/atom the pair defines): 50 steps, write_restart,
+    read_restart, 50 more steps give the particles of 100 steps in one run to round-off (the plain
+    scheme does so bit for bit; here 1e-13 of the largest velocity is measured, tolerance 1e-10).
+    Restarting without du would move every particle by dt du less in its first step, which is
+    dt^2 F_b/m, far above round-off (test_first_step_moves_by_the_background_force)."""
+    L = N * DR
+    (tmp_path / "one").mkdir()
+    run_lmp(deck(100, PB, summation="ordered", stir=True), tmp_path / "one")
+    wd = tmp_path / "two"
+    wd.mkdir()
+    run_lmp(deck(50, PB, summation="ordered", stir=True) + "write_restart r.bin\n", wd)
+    run_lmp(PREAMBLE + f"""read_restart r.bin
+comm_modify vel yes
+neighbor {0.3 * H} bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all sph3d/euler
+dump d all custom 50 out2.dump id x y z vx vy vz
+dump_modify d sort id format float %.17g
+run 50
+""", wd)
+    a = read_dump_last(tmp_path / "one" / "out.dump")
+    b = read_dump_last(wd / "out2.dump")
+    vmax = max(np.abs(a[k]).max() for k in ("vx", "vy", "vz"))
+    assert vmax > 0.0
+    for k in ("x", "y", "z"):
+        d = a[k] - b[k]
+        d -= L * np.round(d / L)    # the restart's periodic remap
+        assert np.abs(d).max() <= 1e-10 * DR, k
+    for k in ("vx", "vy", "vz"):
+        assert np.abs(a[k] - b[k]).max() <= 1e-10 * vmax, k
+
+
 def test_transport_errors(tmp_path):
     """Bad input: a negative P_b, and a deck's own per-atom sph3d_du that is not 3 doubles."""
     bad = deck(0, 0.0).replace("pair_style sph3d", "pair_style sph3d").replace(
