@@ -376,5 +376,6 @@ double PairSPH3D::memory_usage()
   bytes += half.memory_usage() + support.memory_usage() + cbuf.capacity() * sizeof(double) +
            sbuf.capacity() * sizeof(int);
   bytes += wsum.capacity() * sizeof(double) + bpairs.capacity() * sizeof(int);    // wallrho extrapolate
+  bytes += (tforce.capacity() + vsave.capacity()) * sizeof(double);    // transport (its du: the fix's)
   return bytes;
 }
