@@ -4,7 +4,6 @@ pressure term gives a uniform pressure P_b. Checked in real lmp runs on a
 periodic box of water at rest whose particles were moved off their lattice."""
 
 import numpy as np
-import pytest
 
 from conftest import PREAMBLE, SETUP, read_dump_last, run_lmp
 
@@ -75,15 +74,15 @@ def test_first_step_moves_by_the_background_force(tmp_path):
         L = N * DR
         got -= L * np.round(got / L)    # a particle through a periodic face
         scale = np.abs(expected).max()
-        assert scale > 1e-3 * DR * 1e-3    # the jitter gives a real push (about 1e-5 dr here)
+        assert scale > 1e-6 * DR    # the jitter gives a real push (measured: 1.7e-3 dr in the first step)
         assert np.abs(got - expected).max() <= 1e-9 * scale + 1e-15, np_
 
 
 def test_a_lattice_does_not_move(tmp_path):
     """On the perfect lattice F_b vanishes by symmetry (each neighbour's push has its mirror
     image), so transport must not move a particle at rest: 200 steps, 1e-9 dr (round-off of
-    sums of ~100 terms of size P_b m dr/h, far below; a wrong sign or a missing periodic image
-    of the background term moves the particles at the boundary of the box by ~1e-4 dr a step)."""
+    sums of ~100 terms of size P_b m dr/h, far below; a missing periodic image of the background
+    term would leave the particles at the box's faces a one-sided push of a whole neighbour's)."""
     run_lmp(deck(200, PB, jitter=0.0), tmp_path)
     f = read_dump_last(tmp_path / "out.dump")
     x = np.column_stack([f["x"], f["y"], f["z"]])
@@ -154,8 +153,7 @@ run 50
 
 def test_transport_errors(tmp_path):
     """Bad input: a negative P_b, and a deck's own per-atom sph3d_du that is not 3 doubles."""
-    bad = deck(0, 0.0).replace("pair_style sph3d", "pair_style sph3d").replace(
-        f"pair_style sph3d {H}", f"pair_style sph3d {H} transport -1")
+    bad = deck(0, 0.0).replace(f"pair_style sph3d {H}", f"pair_style sph3d {H} transport -1")
     res = run_lmp(bad, tmp_path, check=False)
     assert res.returncode != 0
     assert "pair_style sph3d: transport P_b (the background pressure of the transport velocity) must be >= 0, got -1" \

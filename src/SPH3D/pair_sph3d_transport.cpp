@@ -33,7 +33,7 @@
 #include "error.h"
 #include "modify.h"
 
-#include <cmath>
+#include <algorithm>
 
 using namespace LAMMPS_NS;
 using namespace SPH3D;
@@ -49,7 +49,8 @@ void PairSPH3D::transport_init()
   int flag = -1, cols = -1;
   int index = atom->find_custom("sph3d_du", flag, cols);
   if (index < 0) {
-    modify->add_fix("SPH3D_TRANSPORT all property/atom d2_sph3d_du 3 ghost yes");
+    // no border communication: continuity() sends du to the ghosts each step before any use
+    modify->add_fix("SPH3D_TRANSPORT all property/atom d2_sph3d_du 3");
     index = atom->find_custom("sph3d_du", flag, cols);
   }
   if (index < 0 || flag != 1 || cols != 3)
