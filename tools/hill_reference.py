@@ -235,7 +235,7 @@ def analyse(work, nx, nz):
     utt = (Us[:, :, 0] + Us[:, :, 2] * dz[:, None]) * ct[:, None]
     dn = (Cs[:, :, 2] - hill_floor(xw)[:, None]) * ct[:, None]
     at_height = {}
-    for d in np.arange(1, 17) * 0.25e-3:
+    for d in np.arange(1, 41) * 0.25e-3:
         s_, r_ = first_bubble(xw, np.array([np.interp(d, dn[j], utt[j]) for j in range(nx)]))
         at_height["%.2f" % (d * 1e3)] = [None if s_ is None else s_ / HILL_H, None if r_ is None else r_ / HILL_H]
     # the crest's flow rate: U_b over 2.035 H
