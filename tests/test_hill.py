@@ -11,7 +11,11 @@ real lmp on 2 ranks) and the committed Eulerian reference.
   meshes' recorded points agree to 0.05 H; the recorded driving pressure
   gradients of the two meshes agree to 0.1 % (the profiles' 0.16 % budget);
   its separation and reattachment seen from heights off the floor make a
-  bubble that shortens with the height.
+  bubble that shortens with the height; the separation and reattachment
+  extrapolated to the wall from where SPH's two near-floor bands sit read the
+  reference's own wall values (the estimator's error on a known field).
+- The near-floor bands on synthetic particles whose zero-velocity line is
+  straight give back its wall point.
 - The analysis on synthetic frames (no run): particles carrying exactly the
   reference's u at random heights read a station error of 0 (each against
   the reference at its own height: against the bins' centres the same
@@ -159,6 +163,58 @@ def test_roof_noslip_reads_the_plane_of_a_linear_profile():
         return 0.07 * ((gap - hz) * hl.H / dr + 0.5)
     prof = hl.station_profiles(synthetic_frames(rprof, dr, span, 3, slipping), dr, span)
     assert abs(hl.roof_noslip(prof, dr) - 0.5) < 0.02
+
+
+def test_floor_layers_extrapolate_a_straight_zero_line_to_the_wall():
+    """Particles over the flat floor (x/H 2.2-6.8) in the two bands that the
+    analysis reads (0-1.5 dr and 1.5-2.5 dr off the floor), carrying a
+    tangential velocity linear in x and in the distance d, whose zero lies on
+    the straight lines x = xs + 2 d (separation, upstream half) and
+    x = xr - 3 d (reattachment): each band reads the sign change at its own
+    mean distance, and the line through the two reads the wall's xs and xr.
+    Tolerance 0.01 H, a tenth of the separation target's 0.1 H; what it
+    allows for: the bands' mean distances in an x bin scatter about the band's
+    (about 600 uniform particles a bin and band: 0.012 dr, times the slopes
+    2-3, 0.001 H). The first band alone reads 2 d1 = 0.16 H off: the check
+    can fail."""
+    from sph3d import geometry as g
+    from sph3d.cases import hill as hl
+    dr = 0.002
+    xs, xr = 3.0 * hl.H, 6.0 * hl.H
+    rng = np.random.default_rng(7)
+    n = 100000
+    x = rng.uniform(2.2 * hl.H, 6.8 * hl.H, n)
+    d = rng.uniform(0.0, 2.5 * dr, n)
+    assert np.all(g.hill_floor(np.r_[2.2, 6.8] * hl.H) == 0.0)
+    u = np.where(x < 4.5 * hl.H, (xs + 2.0 * d) - x, x - (xr - 3.0 * d)) * 1e-2
+    a = np.c_[np.arange(1, n + 1), x, np.zeros(n), d, u, np.zeros(n)]
+    (s1, r1, _, d1), (s2, r2, _, d2) = hl.floor_layers([(0, a)], dr)
+    assert abs(d1 - 0.75 * dr) < 0.01 * dr and abs(d2 - 2.0 * dr) < 0.01 * dr
+    assert abs(s1 - (xs + 2.0 * d1) / hl.H) < 0.01 and abs(r2 - (xr - 3.0 * d2) / hl.H) < 0.01
+    assert abs(hl.extrapolate_to_wall([(d1, s1), (d2, s2)]) - xs / hl.H) < 0.01
+    assert abs(hl.extrapolate_to_wall([(d1, r1), (d2, r2)]) - xr / hl.H) < 0.01
+    assert abs(s1 - xs / hl.H) > 0.1
+
+
+def test_wall_extrapolation_on_the_reference_reads_its_wall_values():
+    """The same estimator on the reference's own field: its sign changes seen
+    where SPH's two bands sit (their mean distances 1.11 and 1.94 dr on the
+    2-mm runs: 2.23 and 3.88 mm), extrapolated to the wall, for dr = 1 to
+    2.52 mm, read the wall's separation within 0.033 H and reattachment
+    within 0.1 H: a third of the targets' 0.1 and 0.3 H, since the
+    estimator's own error must be small against what it judges. The zero line
+    bends away from the wall (at dr = 3.5 mm the bands' 3.9 and 6.8 mm read
+    the reattachment 0.12 H late, docs/validation), so this fails where the
+    bands sit too high. A band alone reads worse: the check can fail."""
+    from sph3d.cases import hill as hl
+    ref, _ = hl.reference()
+    for dr in (1.0e-3, 1.5e-3, 2.0e-3, 2.52e-3):
+        for k, tol in ((0, 0.1 / 3), (1, 0.3 / 3)):
+            pts = [(f * dr, hl.reference_sign_change_at(ref, f * dr, k)) for f in (1.11, 1.94)]
+            assert None not in (pts[0][1], pts[1][1]), dr
+            wall = (ref["separation_xH"], ref["reattachment_xH"])[k]
+            assert abs(hl.extrapolate_to_wall(pts) - wall) < tol, (dr, k, pts)
+            assert abs(pts[0][1] - wall) > abs(hl.extrapolate_to_wall(pts) - wall), (dr, k)
 
 
 def test_hill_quick_holds_the_flow_rate(tmp_path):

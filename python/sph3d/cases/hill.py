@@ -16,12 +16,23 @@ averaged; chosen before any run):
   differences; the spread across the span (the largest standard deviation
   over the span rows of a bin, in U_b); the profiles reported at the bins'
   mean particle heights;
-- separation and reattachment on the lower wall: where the tangential
-  velocity of the fluid within 1.5 dr of the floor (binned in x by dr) changes
-  sign, against the reference's own at the wall (its wall shear), and beside them the
-  reference's sign changes at the probe's mean height (reference.json has
-  them every 0.25 mm): near both points the reversed layer is thinner than a
-  spacing, so a probe a spacing up reads a shorter bubble than the wall does;
+- separation and reattachment on the lower wall (separation_xH,
+  reattachment_xH): where the wall shear changes sign, as the reference's are.
+  SPH has no fluid on the wall; its fluid next to the floor is read in two
+  bands of distance along the floor's normal, 0-1.5 dr (the first layer, at
+  about 1.1 dr) and 1.5-2.5 dr (the second, about 1.9 dr), each band's
+  tangential velocity binned in x by dr; where each changes sign
+  (near_floor; the first band's is separation_probe_xH, what this figure was
+  until 2026-12-21), and the wall's from the straight line through the two,
+  at distance 0 (extrapolate_to_wall). Near both points the reversed layer is
+  thinner than a spacing, so one band alone reads a shorter bubble than the
+  wall does; separation_halves_xH / reattachment_halves_xH: the same from
+  each half of the last tenth's frames (the particle noise in them); the reference's zero-velocity line next to the floor is straight
+  within the estimator's budget (tests/test_hill.py). Beside them: the
+  reference's sign changes at the bands' mean distances (like with like;
+  reference.json has them every 0.25 mm to 10 mm) and the same extrapolation
+  made on the reference (reference.*_extrapolated_xH: the estimator's own
+  error on a known field);
 - bulk: the held mean velocity against its target over the second half, and
   the crest's bulk velocity (the flux through |x| < dr at the crest over 2.035 H)
   against U_b;
@@ -264,40 +275,75 @@ def first_bubble(x, v):
     return sep, reat
 
 
-def wall_sign_changes(frames, dr):
-    """Separation and reattachment (x/H) on the floor from the fluid within 1.5 dr of it,
-    the binned tangential velocity, and that fluid's mean distance from the floor (m)."""
+def floor_layers(frames, dr, bands=((0.0, 1.5), (1.5, 2.5))):
+    """The fluid near the floor in bands of distance from it (along its normal,
+    in dr), each band's tangential velocity binned in x by dr: a list of
+    (separation x/H, reattachment x/H, (x/H, u_t/U_b), the band's mean distance m)
+    per band (None where a band has no sign change or no particle)."""
     floor = geometry.Profile.from_function(geometry.hill_floor, 0.0, geometry.HILL_L, periodic=True)
     nb = int(round(geometry.HILL_L / dr))
-    sums = np.zeros(nb)
-    cnt = np.zeros(nb)
-    dsum, dcnt = 0.0, 0
-    offsets = np.linspace(-1.5 * dr, 1.5 * dr, 13)
+    top_d = max(b[1] for b in bands)
+    sums = np.zeros((len(bands), nb))
+    cnt = np.zeros((len(bands), nb))
+    dsum, dcnt = np.zeros(len(bands)), np.zeros(len(bands))
+    offsets = np.linspace(-top_d * dr, top_d * dr, int(np.ceil(8 * top_d)) + 1)
     for _, a in frames:
         x = np.mod(a[:, 1], geometry.HILL_L)
-        # only the points that can be within 1.5 dr of the floor get the exact distance: one within it has
-        # its nearest wall point within 1.5 dr in x, so it lies less than 1.5 dr above the floor's highest
-        # point there (sampled every dr/4, plus dr/4 for the floor's rise between samples: its slope is < 1)
+        # only the points that can be within top_d dr of the floor get the exact distance: one within it has
+        # its nearest wall point within top_d dr in x, so it lies less than top_d dr above the floor's highest
+        # point there (sampled every dr/4 at most, plus dr/4 for the floor's rise between samples: its slope is < 1)
         top = geometry.hill_floor(np.mod(x[:, None] + offsets, geometry.HILL_L)).max(axis=1)
-        cand = np.flatnonzero(a[:, 3] - top < 1.75 * dr)
-        near = np.zeros(len(x), bool)
+        cand = np.flatnonzero(a[:, 3] - top < (top_d + 0.25) * dr)
         dist = floor.distance(x[cand], a[cand, 3])
-        near[cand] = dist < 1.5 * dr
-        dsum += float(dist[dist < 1.5 * dr].sum())
-        dcnt += int((dist < 1.5 * dr).sum())
-        xn = x[near]
-        slope = np.gradient(geometry.hill_floor(np.r_[xn - 1e-5, xn + 1e-5]).reshape(2, -1), axis=0)[0] / 2e-5 \
-            if len(xn) else np.zeros(0)
-        ut = (a[near, 4] + a[near, 5] * slope) / np.sqrt(1 + slope ** 2)
-        k = np.clip((xn / dr).astype(int), 0, nb - 1)
-        np.add.at(sums, k, ut)
-        np.add.at(cnt, k, 1)
+        xc_ = x[cand]
+        slope = np.gradient(geometry.hill_floor(np.r_[xc_ - 1e-5, xc_ + 1e-5]).reshape(2, -1), axis=0)[0] / 2e-5 \
+            if len(xc_) else np.zeros(0)
+        ut = (a[cand, 4] + a[cand, 5] * slope) / np.sqrt(1 + slope ** 2)
+        k = np.clip((xc_ / dr).astype(int), 0, nb - 1)
+        for j, (lo, hi) in enumerate(bands):
+            m = (dist >= lo * dr) & (dist < hi * dr)
+            np.add.at(sums[j], k[m], ut[m])
+            np.add.at(cnt[j], k[m], 1)
+            dsum[j] += float(dist[m].sum())
+            dcnt[j] += int(m.sum())
+    out = []
     xc = (np.arange(nb) + 0.5) * dr
-    ok = cnt > 0
-    xc, ut = xc[ok], sums[ok] / cnt[ok]
-    sep, reat = first_bubble(xc, ut)
-    return (None if sep is None else sep / H), (None if reat is None else reat / H), (xc / H, ut / UB), \
-        (dsum / dcnt if dcnt else None)
+    for j in range(len(bands)):
+        ok = cnt[j] > 0
+        xj, uj = xc[ok], sums[j][ok] / cnt[j][ok]
+        sep, reat = first_bubble(xj, uj)
+        out.append(((None if sep is None else sep / H), (None if reat is None else reat / H), (xj / H, uj / UB),
+                    (dsum[j] / dcnt[j] if dcnt[j] else None)))
+    return out
+
+
+def extrapolate_to_wall(points):
+    """The x of a sign change at the wall (distance 0) from the same sign
+    change seen at two distances [(d1, x1), (d2, x2)]: the straight line through
+    them (the zero-velocity line next to the wall), at d = 0; None where either
+    is missing. On the reference's field, from SPH's band distances (1.11 and
+    1.94 dr), it reads the wall's separation within 0.013 H and reattachment
+    within 0.056 H for dr <= 2.52 mm (0.03 and 0.12 H at 3.5 mm, where the
+    bands reach 6.8 mm and the line bends; tests/test_hill.py)."""
+    (d1, x1), (d2, x2) = points
+    if None in (d1, x1, d2, x2) or d2 == d1:
+        return None
+    return x1 - d1 * (x2 - x1) / (d2 - d1)
+
+
+def reference_sign_change_at(ref, d, k):
+    """The reference's separation (k = 0) or reattachment (k = 1), x/H, seen a
+    distance d (m) off the floor: reference.json's sign changes every 0.25 mm,
+    the wall's value at 0, linear between; None above the range or where the
+    bubble has gone."""
+    rows = sorted((float(h), v) for h, v in ref["sign_changes_at_height_mm"].items())
+    hs = np.array([0.0] + [h for h, _ in rows])
+    vals = np.array([(ref["separation_xH"], ref["reattachment_xH"])[k]] +
+                    [np.nan if v[k] is None else v[k] for _, v in rows], dtype=float)
+    if d is None or d * 1e3 > hs[-1]:
+        return None
+    v = float(np.interp(d * 1e3, hs, vals))
+    return None if not np.isfinite(v) else v
 
 
 def hill_variables(size, extra=None):
@@ -364,16 +410,21 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
         stations.append({"xH": s, "rms_over_Ub": float(np.sqrt(np.mean(d ** 2))), "max_over_Ub": float(np.abs(d).max()),
                          "span_spread_over_Ub": float(np.nanmax(p["spread"])) if np.isfinite(p["spread"]).any() else None,
                          "height_over_H": p["height"].tolist(), "u_over_Ub": p["u"].tolist()})
-    sep, reat, (xw, utw), probe_d = wall_sign_changes(last, dr)
-    # the reference's sign changes at the probe's height (like with like; reference.json, by 0.25 mm)
-    at = ref.get("sign_changes_at_height_mm")
-    ref_at_probe = [None, None]
-    if at and probe_d is not None:
-        rows = sorted((float(h), v) for h, v in at.items())    # heights in mm, [separation, reattachment]
-        hs = np.array([0.0] + [h for h, _ in rows])
-        for k, wall in enumerate((ref["separation_xH"], ref["reattachment_xH"])):
-            vals = [wall] + [np.nan if v[k] is None else v[k] for _, v in rows]
-            ref_at_probe[k] = float(np.interp(probe_d * 1e3, hs, vals))
+    # the floor's fluid in two bands: the first layer (within 1.5 dr) and the second (1.5-2.5 dr); the sign
+    # changes of each band's tangential velocity, and the wall's from the straight line through the two
+    layers = floor_layers(last, dr)
+    (sep1, reat1, (xw, utw), probe_d), (sep2, reat2, (xw2, utw2), probe_d2) = layers
+    sep = extrapolate_to_wall([(probe_d, sep1), (probe_d2, sep2)])
+    reat = extrapolate_to_wall([(probe_d, reat1), (probe_d2, reat2)])
+    # the same from each half of the last tenth's frames: how far the particle noise moves the wall values
+    halves = []
+    for part in (last[:max(1, len(last) // 2)], last[max(1, len(last) // 2):] or last):
+        (s1, r1, _, d1), (s2, r2, _, d2) = floor_layers(part, dr)
+        halves.append([extrapolate_to_wall([(d1, s1), (d2, s2)]), extrapolate_to_wall([(d1, r1), (d2, r2)])])
+    # the reference seen the same ways: at the bands' mean distances (like with like), and the same
+    # extrapolation from there (the estimator's own error on a known field)
+    ref_at = [[reference_sign_change_at(ref, d, k) for d in (probe_d, probe_d2)] for k in (0, 1)]
+    ref_extrap = [extrapolate_to_wall([(probe_d, ref_at[k][0]), (probe_d2, ref_at[k][1])]) for k in (0, 1)]
     roof = roof_noslip(prof, dr)
     # steady_change: the residuals' change between the mean profiles of the
     # first and the second half of the last tenth (RMS over a station's bins,
@@ -409,6 +460,11 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
            "steps": steps, "ranks": nprocs, "wall_s": wall_s, "tend": float(t_end),
            "options": variables, "stations": stations,
            "separation_xH": sep, "reattachment_xH": reat,
+           "separation_probe_xH": sep1, "reattachment_probe_xH": reat1,
+           "separation_halves_xH": [h[0] for h in halves], "reattachment_halves_xH": [h[1] for h in halves],
+           "near_floor": [{"band_dr": list(b), "mean_distance_mm": None if d is None else d * 1e3,
+                           "separation_xH": sp, "reattachment_xH": rt}
+                          for b, (sp, rt, _, d) in zip(((0.0, 1.5), (1.5, 2.5)), layers)],
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
            "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
            "crest_bulk_over_Ub": crest, "steady_change": steady, "steady_change_frames": steady_frames,
@@ -422,9 +478,15 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
                          "mesh_difference_max_over_Ub": ref.get("mesh_difference_max_over_Ub"),
                          "pressure_gradient": ref.get("pressure_gradient"),
                          "probe_height_mm": None if probe_d is None else probe_d * 1e3,
-                         "separation_at_probe_height_xH": ref_at_probe[0],
-                         "reattachment_at_probe_height_xH": ref_at_probe[1]},
-           "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist()},
+                         "separation_at_probe_height_xH": ref_at[0][0],
+                         "reattachment_at_probe_height_xH": ref_at[1][0],
+                         "second_layer_height_mm": None if probe_d2 is None else probe_d2 * 1e3,
+                         "separation_at_second_layer_xH": ref_at[0][1],
+                         "reattachment_at_second_layer_xH": ref_at[1][1],
+                         "separation_extrapolated_xH": ref_extrap[0],
+                         "reattachment_extrapolated_xH": ref_extrap[1]},
+           "wall_velocity": {"x_over_H": xw.tolist(), "ut_over_Ub": utw.tolist(),
+                             "second_x_over_H": xw2.tolist(), "second_ut_over_Ub": utw2.tolist()},
            "averaged_frames": len(last)}
     m = re.search(r"^\s+(\d+) atoms$", Path(log).read_text(), re.M)
     out["particles"] = int(m.group(1)) if m else None
@@ -460,14 +522,20 @@ def plot_hill(res, path):
                     ref["reattachment_xH"]), fontsize=8)
     w = res["wall_velocity"]
     ax[1].plot(w["x_over_H"], w["ut_over_Ub"], "C0-", lw=1, label="SPH3D, fluid within 1.5 dr of the floor")
+    if "second_x_over_H" in w:
+        ax[1].plot(w["second_x_over_H"], w["second_ut_over_Ub"], "C1-", lw=1,
+                   label="SPH3D, fluid 1.5-2.5 dr off the floor")
+    for v in (res["separation_xH"], res["reattachment_xH"]):
+        if v is not None:
+            ax[1].axvline(v, color="C0", ls=":", lw=1)
     ax[1].axhline(0, color="k", lw=0.5)
     for v, c in ((ref["separation_xH"], "k"), (ref["reattachment_xH"], "k")):
         ax[1].axvline(v, color=c, ls="--", lw=0.8)
     ax[1].set_xlabel("x/H")
     ax[1].set_ylabel("tangential velocity / U_b")
     ax[1].legend(fontsize=8)
-    ax[1].set_title("near-wall velocity on the floor (dashed: the reference's separation and reattachment)",
-                    fontsize=9)
+    ax[1].set_title("near-wall velocity on the floor (dashed: the reference's separation and reattachment at the "
+                    "wall; dotted: SPH3D's, the two bands' sign changes extrapolated to the wall)", fontsize=9)
     f = res.get("field")
     if f:
         u = np.array([[np.nan if v is None else v for v in row] for row in f["u_over_Ub"]], dtype=float)
