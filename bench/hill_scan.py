@@ -54,32 +54,32 @@ RUNS = {
     # 2026-12-16 (session 9): the wall layers on the floor and the roof (in.hill's walldepth 0, its default
     # since): the no-slip plane of these walls is the wall layer, which the runs above had half a spacing
     # outside the reference's walls; the held mean from the particles' volume
-    "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "yes"},
+    "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "yes"},
     # a background pressure of 0.05 Pa (0.27 rho0 c0^2 / 7; about 5 rho0 (2 U_b)^2, several times the
     # largest dynamic pressure drop): the absolute pressure stays positive, so no wall pulls fluid onto it
     # (the run above held four particles, one per span row, at rest 0.82 dr off the crest for its whole tail)
     "dr 2 mm, walls on the surface, background 0.05 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
-                                                                     "walldepth": 0.0, "wallpull": "yes",
+                                                                     "walldepth": 0.0, "clearance": 1.0, "wallpull": "yes",
                                                                      "pextra": "background 0.05"},
     # the wall pushes but never pulls (pair_style sph3d wallpull no): the attraction that held them without
     # the background pressure's added drag
     # (in.hill's defaults since: walldepth 0, wallpull no)
     "dr 2 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
-                                                             "walldepth": 0.0, "pextra": "wallpull no"},
+                                                             "walldepth": 0.0, "clearance": 1.0, "pextra": "wallpull no"},
     # (1.5 mm: started twice on 2026-12-16 and stopped for time, at 280 s and 700 s; the next run of the plan)
     "dr 1.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0,
-                                                               "walldepth": 0.0, "wallpull": "no"},
+                                                               "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 3.5 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.0035, "ddiff": 0.05, "taildt": 2.0,
-                                                               "walldepth": 0.0, "wallpull": "no"},
+                                                               "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2.52 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.00252, "ddiff": 0.05, "taildt": 2.0,
-                                                                "walldepth": 0.0, "wallpull": "no"},
+                                                                "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     # 2026-12-16 (session 10): wallpull no is a wall-only floor, so in the low pressure behind the crest the
     # fluid next to the floor feels its fluid neighbours' pull with nothing from the wall to balance it
     # (2|p|/rho0^2 x m |sum of grad W over the wall side|, about 4e-4 m/s^2 at |p| = 1e-3 Pa by
     # tools/wall_corrugation.py, 100 times the driving gradient). A background pressure shifts every pressure alike; the reference's pressure range
     # is 2.1e-3 Pa (OpenFOAM's 252x128 field), so 0.005 Pa keeps it positive with 1/10 of the 0.05 Pa above
     "dr 2 mm, walls on the surface, background 0.005 Pa, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0,
-                                                                      "walldepth": 0.0, "wallpull": "yes",
+                                                                      "walldepth": 0.0, "clearance": 1.0, "wallpull": "yes",
                                                                       "pextra": "background 0.005"},
     # (that run: no pairs, but one row across the span held at rest 1.02 dr off the floor at x/H = 0.36 for
     # its whole tail, the first sign change; beyond it the near-floor velocity turns at 0.5 and 4.32; its
@@ -88,42 +88,42 @@ RUNS = {
     # background that keeps the pressure positive: 0.002 Pa (the reference's pressure lies within -1.3e-3 and
     # +0.8e-3 Pa of its mean), with and without the floor of wallpull no against the noise's excursions
     "dr 2 mm, walls on the surface, background 0.002 Pa, wallpull no, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "background 0.002"},
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "background 0.002"},
     # (results: with wallpull no the bubble is the same as without the background, 0.91 / 3.78 H, so the
     # floor's missing wall pull is not what shortens it; with wallpull yes three particles were held at
     # rest 0.90-1.08 dr off the crest again: 0.002 Pa does not keep every pair's p_a + p_b positive there.
     # in.hill's defaults unchanged: wallpull no, no background)
     "dr 2 mm, walls on the surface, background 0.002 Pa, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "yes", "pextra": "background 0.002"},
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "yes", "pextra": "background 0.002"},
     # the bubble does not converge to the reference's: at 1.5 mm it is 2 mm's (0.87 / 3.74 H against 0.89 /
     # 3.88; the reference at the probe's height 0.63 / 4.30). Shorter and later is what a larger viscosity
     # gives; a sensitivity diagnostic, not a candidate (figures against the Re = 50 reference): nu 9 % lower
     "dr 2 mm, walls on the surface, wallpull no, Re 55 diagnostic, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "Re": 55},
+        "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "Re": 55},
     # 2026-12-16 (session 11): the excess is the pressure term's. On the channel started from disordered
     # particles (in.poiseuille -var jitter 0.25, Re 50, c0 = 20 u_max, ddiff 0.05: the hill's settings) the
     # pressure term of Eq. (8) carries a shear stress of 0.12-0.16 rho nu dU/dz that the lattice does not
     # (tools/shear_stress.py); the density diffusion damps it (0.06-0.09 at ddiff 0.2). The tail dump
     # carries rho from this session on, for the same split on the hill
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.1, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.1, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.002, "ddiff": 0.1, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     # the channel's pressure-term stress falls with c0 too (c0 = 5, 10, 20 u_max: +0.5, +14, +22 % drag at
     # ddiff 0); the paper's criterion c0 >= 10 U_max allows 0.027 m/s here (15 U_b; the largest bin velocity
     # is 1.36 U_b), and twice the diffusion
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, c0 0.027, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.2, "c0": 0.027, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.002, "ddiff": 0.2, "c0": 0.027, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.4, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.4, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.002, "ddiff": 0.4, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     # 2026-12-20 (session 12): ddiff 0.2 the deck's default (0.4 no better, less steady); its convergence
     # with dr (the 2-mm row is the one above)
     "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
-        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2.52 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
-        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
-        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no"},
+        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     # (results: the stations 0.037 / 0.027 / 0.022 / 0.025 U_b from 3.5 to 1.5 mm, the coarser two not steady;
     # the bubble's rear at 4.0 H at 2 and 1.5 mm: docs/validation/README.md, sessions 11-12)
     # 2026-12-20 (session 13): the transport velocity (pair_style sph3d transport P_b), P_b = 0.005 rho0 c0^2
@@ -131,14 +131,26 @@ RUNS = {
     # pressure term's stress (0.072 -> 0.045) without spoiling the profile (0.02 rho0 c0^2 spoiled it;
     # docs/validation/poiseuille/transport.md)
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
-        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
     # its convergence with dr (the same P_b: c0 is 0.036 m/s at every dr)
     "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
-        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
     "dr 2.52 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
-        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
     "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
-        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "pextra": "transport 0.0065"},
+        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
+    # 2026-12-21 (session 14): the fluid half a spacing from the wall layers (clearance 0.5; in.hill's
+    # default from this session, the rows above have the former 1): on the sloped faces the first layer
+    # within 1.5 dr of the floor held 0.45-0.59 particles per dr^2 of wall against 0.98 on the flat floor
+    # (the 2-mm transport run's last frame), the fluid's edge there half a spacing further out
+    "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s": {
+        "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "clearance": 0.5},
+    "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s": {
+        "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "clearance": 0.5},
+    "dr 2.52 mm, walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s": {
+        "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "clearance": 0.5},
+    "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s": {
+        "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "wallpull": "no", "clearance": 0.5},
 }
 
 
@@ -147,8 +159,10 @@ def slug(name):
 
 
 def brief(res):
-    return {k: res[k] for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
+    return {k: res.get(k) for k in ("dr", "span", "particles", "fluid_particles", "steps", "ranks", "wall_s", "tend",
                                 "options", "separation_xH", "reattachment_xH", "bulk_error", "bulk_error_max",
+                                "separation_probe_xH", "reattachment_probe_xH", "near_floor",
+                                "separation_halves_xH", "reattachment_halves_xH",
                                 "crest_bulk_over_Ub", "steady_change", "steady_change_frames", "steady_noise_floor",
                                 "station_rms_mean_over_Ub", "station_rms_max_over_Ub", "lost", "reference")} | {
         "roof_noslip_dr": res.get("roof_noslip_dr"), "drag_over_reference": res.get("drag_over_reference"),
@@ -158,18 +172,26 @@ def brief(res):
 
 def table(rows):
     f = lambda v, p="%.3f": "-" if v is None else p % v  # noqa: E731
-    out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) | separation / reattachment (x/H) "
+    out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) "
+           "| separation / reattachment (x/H), first layer | the same, at the wall (the two layers extrapolated) "
            "| bulk error | steady change / its noise floor (U_b) | no-slip plane above the roof (dr) |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
         if "failed" in r:
             out.append("| %s | failed: %s ||||||||" % (name, r["failed"]))
             continue
-        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. %.2f / %.2f) | %.1e | %.4f / %s | %s |" % (
+        # rows analysed before 2026-12-21 have the first layer's sign changes as separation_xH and no wall value
+        two = r.get("near_floor") is not None
+        first = (r["separation_probe_xH"], r["reattachment_probe_xH"]) if two else (r["separation_xH"], r["reattachment_xH"])
+        rf = r["reference"]
+        out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. there %s / %s) | %s / %s (ref. %.2f / %.2f) "
+                   "| %.1e | %.4f / %s | %s |" % (
             name, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"],
-            f(r["separation_xH"], "%.2f"), f(r["reattachment_xH"], "%.2f"), r["reference"]["separation_xH"],
-            r["reference"]["reattachment_xH"], r["bulk_error"], r["steady_change"], f(r.get("steady_noise_floor"), "%.4f"),
-            f(r.get("roof_noslip_dr"), "%.2f")))
+            f(first[0], "%.2f"), f(first[1], "%.2f"), f(rf.get("separation_at_probe_height_xH"), "%.2f"),
+            f(rf.get("reattachment_at_probe_height_xH"), "%.2f"),
+            f(r["separation_xH"] if two else None, "%.2f"), f(r["reattachment_xH"] if two else None, "%.2f"),
+            rf["separation_xH"], rf["reattachment_xH"], r["bulk_error"], r["steady_change"],
+            f(r.get("steady_noise_floor"), "%.4f"), f(r.get("roof_noslip_dr"), "%.2f")))
     return "\n".join(out) + "\n"
 
 

@@ -98,13 +98,43 @@ def test_hill_walls_on_the_surface():
     for k in range(4):
         m = lay == k
         assert np.all(np.abs(dist[m] + k * dr) < 0.05 * dr), k
-    # the fluid a spacing from both walls (the cells' height dz is within 2 % of dr), the flat part's
-    # first layers exactly one dz from the floor and from the roof
+    # the fluid at least half a spacing from both walls (the cells' height dz is within 2 % of dr), the
+    # flat part's first layers exactly one dz from the floor and from the roof
     dz = sc["cell"][2]
     assert abs(dz / dr - 1) < 0.02
-    assert dist[t == g.FLUID].min() >= min(dr, dz) - 1e-9 * dr
+    assert dist[t == g.FLUID].min() >= 0.5 * min(dr, dz) - 1e-9 * dr
+    assert dist[t == g.FLUID].min() < 0.9 * dr     # some nearer than a spacing: the slopes' (next test)
     flat = (t == g.FLUID) & (np.abs(x[:, 0] - 4.5 * g.HILL_H) < dr)
     assert abs(x[flat, 2].min() - dz) < 1e-9 and abs(g.HILL_TOP - x[flat, 2].max() - dz) < 1e-9
+
+
+@pytest.mark.parametrize("dr", [0.002, 0.001])
+def test_hill_first_layer_as_full_on_the_slopes_as_on_the_flat(dr):
+    """The fluid within 1.5 dr of the floor, counted per dr^2 of wall: on the
+    lee (x/H 0.3-1) and the windward face (7.3-8.7), where the floor slopes
+    across the lattice, as many as on the flat floor (x/H 3-6: one a dr^2,
+    its first layer), within 10 %: what counting a lattice's points in a band
+    over the slopes' 12-50 spacings of arc allows (a point more or less at
+    each end of a row is 4-8 %). The clearance of 1 (the hill's scene until
+    2026-12-21) gives about 0.5 there (the slopes' distances spread evenly
+    from 1 dr, so the band [1, 1.5) dr holds half): it fails this."""
+    floor = g.Profile.from_function(g.hill_floor, 0.0, g.HILL_L, periodic=True)
+    H = g.HILL_H
+
+    def per_area(sc, lo, hi):
+        x = sc["x"][sc["type"] == g.FLUID]
+        m = (x[:, 0] > lo * H) & (x[:, 0] < hi * H) & (x[:, 2] < g.hill_floor(x[:, 0]) + 2 * dr)
+        d = floor.distance(x[m, 0], x[m, 2])
+        xs = np.linspace(lo, hi, 4001) * H
+        arc = np.trapz(np.sqrt(1 + np.gradient(g.hill_floor(xs), xs) ** 2), xs)
+        return (d < 1.5 * dr).sum() / (arc / dr)    # one row in y
+
+    new, old = g.hill_scene(dr, dr, 0.0), g.hill_scene(dr, dr, 0.0, clearance=1.0)
+    flat = per_area(new, 3.0, 6.0)
+    assert abs(flat - 1.0) < 0.02 and abs(per_area(old, 3.0, 6.0) - flat) < 1e-12
+    for lo, hi in ((0.3, 1.0), (7.3, 8.7)):
+        assert abs(per_area(new, lo, hi) / flat - 1) < 0.10, (lo, hi, per_area(new, lo, hi))
+        assert per_area(old, lo, hi) / flat < 0.6, (lo, hi)
 
 
 def layer_gaps(q, closed):
@@ -230,6 +260,8 @@ run {int(0.4 / (0.4 * h / c0))}
     (lambda: g.channel_scene([g.Profile.flat(0, 0, 0.2, periodic=True)], 0.2, 0.04, 0.02, wall_depth=-0.5),
      "wall_depth must be a number of spacings in"),
     (lambda: g.hill_scene(0.0035, 0.007, wall_depth=0.25), "the hill's wall_depth must be 0 or 0.5"),
+    (lambda: g.hill_scene(0.0035, 0.007, clearance=0.0), r"the hill's clearance must be a number of spacings in \(0, 1\]"),
+    (lambda: g.hill_scene(0.0035, 0.007, clearance=float("nan")), "the hill's clearance must be"),
 ])
 def test_bad_input(make, message):
     with pytest.raises(g.GeometryError, match=message):

@@ -354,31 +354,49 @@ def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
         fh.write("\n".join(lines) + "\n" + body + "\n")
 
 
-def hill_scene(dr, span, wall_depth=0.0):
+def hill_scene(dr, span, wall_depth=0.0, clearance=None):
     """The periodic hill's particles (shared/data/hill/README.md): the hill floor
     and the flat roof at 3.035 H, one period 9 H in x, ``span`` in y (both
     multiples of dr), fluid cells fitted to the height between the flat floor
     and the roof: with wall_depth 1/2 their faces on the floor and the roof,
     with 0 (wall layers on them) their centres a spacing dz from each, dz =
-    3.035 H / round(3.035 H / dr) in both cases."""
+    3.035 H / round(3.035 H / dr) in both cases.
+
+    ``clearance`` (in dr; channel_scene's): with wall_depth 0 by default 1/2,
+    half a spacing from the wall layer. A flat wall through the lattice keeps
+    its first fluid layer a whole spacing off (the lattice has no point nearer
+    than that), the fluid's cells' faces half a spacing off. Where the floor
+    slopes across the lattice the fluid's distances from it are spread evenly,
+    so the fluid's edge is on average the clearance itself: 1/2 puts it where
+    the flat wall has it. With 1 (what channel_scene gives wall_depth 0, and
+    the hill's scene until 2026-12-21) the sloped faces' first layer held half
+    the flat floor's particles per wall area (0.45-0.59 against 0.98 per dr^2
+    within 1.5 dr, the 2-mm run's last frame), the fluid's edge half a spacing
+    further out: docs/validation, the hill, session 14."""
     floor = Profile.from_function(hill_floor, 0.0, HILL_L, solid="below", periodic=True)
     roof = Profile.flat(HILL_TOP, 0.0, HILL_L, solid="above", periodic=True)
     if wall_depth not in (0.0, 0.5):    # the cells fit the height a whole number of times for these two
         raise GeometryError("the hill's wall_depth must be 0 or 0.5 spacings, got %r" % (wall_depth,))
+    if clearance is None:
+        clearance = 0.5 if wall_depth == 0.0 else 1.0 - wall_depth
+    if not (isinstance(clearance, (int, float)) and math.isfinite(clearance) and 0.0 < clearance <= 1.0):
+        raise GeometryError("the hill's clearance must be a number of spacings in (0, 1], got %r" % (clearance,))
     n = max(1, int(math.floor(HILL_TOP / dr + 0.5)))
     dz = HILL_TOP / n
     off = (0.5 - wall_depth) * dz     # cells of dz from -off to the roof + off: n + 1 of them with wall_depth 0
     ncell = n + int(round(2 * off / dz))
-    return channel_scene([floor, roof], HILL_L, span, dr, zcells=(-off, HILL_TOP + off, ncell), wall_depth=wall_depth)
+    return channel_scene([floor, roof], HILL_L, span, dr, zcells=(-off, HILL_TOP + off, ncell), wall_depth=wall_depth,
+                         clearance=clearance)
 
 
-def hill_data(dr, span, path, rho0=1000.0, wall_depth=0.0):
+def hill_data(dr, span, path, rho0=1000.0, wall_depth=0.0, clearance=0.0):
     """Write the periodic hill's data file (called by examples/hill/in.hill
     through LAMMPS's python command on every rank: each writes its own copy and
-    renames it over ``path``, so a reader never sees a partial file)."""
+    renames it over ``path``, so a reader never sees a partial file).
+    clearance 0: hill_scene's default."""
     import os
     import tempfile
-    sc = hill_scene(float(dr), float(span), float(wall_depth))
+    sc = hill_scene(float(dr), float(span), float(wall_depth), None if float(clearance) == 0.0 else float(clearance))
     fd, tmp = tempfile.mkstemp(prefix=".hill-", suffix=".data", dir=os.path.dirname(os.path.abspath(path)))
     os.close(fd)
     write_data(tmp, sc, rho0=float(rho0), title="periodic hill, span %g" % float(span))
