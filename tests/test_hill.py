@@ -26,6 +26,7 @@ real lmp on 2 ranks) and the committed Eulerian reference.
   bins' mean heights).
 """
 
+import itertools
 import json
 
 import numpy as np
@@ -198,8 +199,9 @@ def test_floor_layers_extrapolate_a_straight_zero_line_to_the_wall():
 
 def test_wall_extrapolation_on_the_reference_reads_its_wall_values():
     """The same estimator on the reference's own field: its sign changes seen
-    where SPH's two bands sit (their mean distances 1.11 and 1.94 dr on the
-    2-mm runs: 2.23 and 3.88 mm), extrapolated to the wall, for dr = 1 to
+    where SPH's two bands sit (their mean distances 1.05 and 2.05 dr on the
+    2-mm run of the hill's scene, 1.11 and 1.94 dr with its former clearance
+    of a spacing), extrapolated to the wall, for dr = 1 to
     2.52 mm, read the wall's separation within 0.033 H and reattachment
     within 0.1 H: a third of the targets' 0.1 and 0.3 H, since the
     estimator's own error must be small against what it judges. The zero line
@@ -208,9 +210,9 @@ def test_wall_extrapolation_on_the_reference_reads_its_wall_values():
     bands sit too high. A band alone reads worse: the check can fail."""
     from sph3d.cases import hill as hl
     ref, _ = hl.reference()
-    for dr in (1.0e-3, 1.5e-3, 2.0e-3, 2.52e-3):
+    for dr, bands in itertools.product((1.0e-3, 1.5e-3, 2.0e-3, 2.52e-3), ((1.05, 2.05), (1.11, 1.94))):
         for k, tol in ((0, 0.1 / 3), (1, 0.3 / 3)):
-            pts = [(f * dr, hl.reference_sign_change_at(ref, f * dr, k)) for f in (1.11, 1.94)]
+            pts = [(f * dr, hl.reference_sign_change_at(ref, f * dr, k)) for f in bands]
             assert None not in (pts[0][1], pts[1][1]), dr
             wall = (ref["separation_xH"], ref["reattachment_xH"])[k]
             assert abs(hl.extrapolate_to_wall(pts) - wall) < tol, (dr, k, pts)

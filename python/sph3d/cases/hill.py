@@ -321,8 +321,8 @@ def extrapolate_to_wall(points):
     """The x of a sign change at the wall (distance 0) from the same sign
     change seen at two distances [(d1, x1), (d2, x2)]: the straight line through
     them (the zero-velocity line next to the wall), at d = 0; None where either
-    is missing. On the reference's field, from SPH's band distances (1.11 and
-    1.94 dr), it reads the wall's separation within 0.013 H and reattachment
+    is missing. On the reference's field, from SPH's band distances (1.05-1.11
+    and 1.94-2.05 dr), it reads the wall's separation within 0.013 H and reattachment
     within 0.056 H for dr <= 2.52 mm (0.03 and 0.12 H at 3.5 mm, where the
     bands reach 6.8 mm and the line bends; tests/test_hill.py)."""
     (d1, x1), (d2, x2) = points
