@@ -20,15 +20,16 @@ averaged; chosen before any run):
   reattachment_xH): where the wall shear changes sign, as the reference's are.
   SPH has no fluid on the wall; its fluid next to the floor is read in two
   bands of distance along the floor's normal, 0-1.5 dr (the first layer, at
-  about 1.1 dr) and 1.5-2.5 dr (the second, about 1.9 dr), each band's
+  about 1.05 dr) and 1.5-2.5 dr (the second, about 2.05 dr), each band's
   tangential velocity binned in x by dr; where each changes sign
   (near_floor; the first band's is separation_probe_xH, what this figure was
   until 2026-12-21), and the wall's from the straight line through the two,
   at distance 0 (extrapolate_to_wall). Near both points the reversed layer is
   thinner than a spacing, so one band alone reads a shorter bubble than the
-  wall does; separation_halves_xH / reattachment_halves_xH: the same from
-  each half of the last tenth's frames (the particle noise in them); the reference's zero-velocity line next to the floor is straight
-  within the estimator's budget (tests/test_hill.py). Beside them: the
+  wall does; the reference's zero-velocity line next to the floor is straight
+  within the estimator's budget (tests/test_hill.py).
+  separation_halves_xH / reattachment_halves_xH: the same from each half of
+  the last tenth's frames (the particle noise in them). Beside them: the
   reference's sign changes at the bands' mean distances (like with like;
   reference.json has them every 0.25 mm to 10 mm) and the same extrapolation
   made on the reference (reference.*_extrapolated_xH: the estimator's own
@@ -322,9 +323,9 @@ def extrapolate_to_wall(points):
     change seen at two distances [(d1, x1), (d2, x2)]: the straight line through
     them (the zero-velocity line next to the wall), at d = 0; None where either
     is missing. On the reference's field, from SPH's band distances (1.05-1.11
-    and 1.94-2.05 dr), it reads the wall's separation within 0.013 H and reattachment
-    within 0.056 H for dr <= 2.52 mm (0.03 and 0.12 H at 3.5 mm, where the
-    bands reach 6.8 mm and the line bends; tests/test_hill.py)."""
+    and 1.94-2.05 dr), it reads the wall's separation within 0.013 H and
+    reattachment within 0.056 H for dr <= 2.52 mm (0.03 and 0.12 H at 3.5 mm,
+    where the bands reach 7 mm and the line bends; tests/test_hill.py)."""
     (d1, x1), (d2, x2) = points
     if None in (d1, x1, d2, x2) or d2 == d1:
         return None
