@@ -9,7 +9,9 @@ Each run is `validate hill --size default` with the run's deck variables
 (1,500 s, 4 rows across the span, every other option the deck's). Writes
 OUT/scan.json (every run's summary without its field and profiles: those go to
 OUT/<name>.json with the picture OUT/<name>.png), OUT/scan.md (the table) and
-OUT/scan.png (station RMS against run time). Rows are added to what is there.
+OUT/scan.png (station RMS against run time), and OUT/convergence.md/.png (the
+rows of in.hill's defaults at each dr: the convergence with dr and the error
+against run time). Rows are added to what is there.
 """
 
 import argparse
@@ -17,6 +19,8 @@ import json
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -217,6 +221,71 @@ def plot(rows, path):
     plt.close(fig)
 
 
+# the rows of in.hill's defaults at each dr (the convergence with dr, and the error against run time)
+CURRENT = ", walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s"
+
+
+def convergence(rows, path_md, path_png):
+    """The rows of in.hill's defaults (names ending CURRENT): a table and a
+    figure of the stations' error and the bubble's against dr and run time."""
+    cur = sorted(((r["dr"], name, r) for name, r in rows.items() if name.endswith(CURRENT) and "failed" not in r),
+                 key=lambda t: -t[0])
+    if not cur:
+        return
+    f = lambda v, p="%.2f": "-" if v is None else p % v  # noqa: E731
+    md = ["| dr | particles | steps | run time (s, %d ranks) | stations RMS mean / max (U_b) | within 3 %% "
+          "| separation / reattachment at the wall (x/H; ref. %.2f / %.2f) | the estimator on the reference "
+          "| first layer (ref. there) | steady change / floor (U_b) | bulk error | drag / ref. |"
+          % (cur[0][2]["ranks"], cur[0][2]["reference"]["separation_xH"], cur[0][2]["reference"]["reattachment_xH"]),
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for dr, name, r in cur:
+        rf = r["reference"]
+        md.append("| %.2f mm | %d | %d | %.0f | %.4f / %.4f | %d of 10 | %s / %s | %s / %s | %s / %s (%s / %s) "
+                  "| %.4f / %.4f | %.1e | %.3f |" % (
+            dr * 1e3, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"],
+            r["station_rms_max_over_Ub"], sum(st["rms_over_Ub"] <= 0.03 for st in r["stations"]),
+            f(r["separation_xH"]), f(r["reattachment_xH"]), f(rf.get("separation_extrapolated_xH")),
+            f(rf.get("reattachment_extrapolated_xH")), f(r.get("separation_probe_xH")),
+            f(r.get("reattachment_probe_xH")), f(rf.get("separation_at_probe_height_xH")),
+            f(rf.get("reattachment_at_probe_height_xH")), r["steady_change"], r["steady_noise_floor"],
+            r["bulk_error"], r["drag_over_reference"]))
+    Path(path_md).write_text("\n".join(md) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    drs = np.array([c[0] for c in cur]) * 1e3
+    mean = [c[2]["station_rms_mean_over_Ub"] for c in cur]
+    mx = [c[2]["station_rms_max_over_Ub"] for c in cur]
+    ax[0].loglog(drs, mean, "o-", label="mean over the stations")
+    ax[0].loglog(drs, mx, "s--", label="largest")
+    ax[0].axhline(0.03, color="k", ls=":", lw=0.8)
+    ax[0].set_xlabel("dr (mm)")
+    ax[0].set_ylabel("station RMS of u - u_ref (U_b)")
+    ax[0].legend(fontsize=8)
+    ax[1].loglog([c[2]["wall_s"] for c in cur], mean, "o-")
+    for c in cur:
+        ax[1].annotate("%g mm" % (c[0] * 1e3), (c[2]["wall_s"], c[2]["station_rms_mean_over_Ub"]), fontsize=8)
+    ax[1].axhline(0.03, color="k", ls=":", lw=0.8)
+    ax[1].set_xlabel("run time (s, %d ranks)" % cur[0][2]["ranks"])
+    ax[1].set_ylabel("mean station RMS (U_b)")
+    ref = cur[0][2]["reference"]
+    for key, k, c_ in (("separation_xH", "separation", "C0"), ("reattachment_xH", "reattachment", "C1")):
+        ax[2].plot(drs, [np.nan if c[2][key] is None else c[2][key] - ref[key] for c in cur], "o-", color=c_,
+                   label=k + " at the wall")
+    ax[2].axhspan(-0.1, 0.1, color="C0", alpha=0.1)
+    ax[2].axhspan(-0.3, 0.3, color="C1", alpha=0.07)
+    ax[2].axhline(0, color="k", lw=0.5)
+    ax[2].set_xlabel("dr (mm)")
+    ax[2].set_ylabel("SPH - reference (x/H)")
+    ax[2].legend(fontsize=8)
+    fig.suptitle("periodic hill, in.hill's defaults, 1,500 s, against OpenFOAM (dotted: the 3 %% target; bands: "
+                 "the bubble's targets)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path_png, dpi=100)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--np", type=int, default=2)
@@ -252,6 +321,7 @@ def main():
         path.write_text(json.dumps(rows, indent=1))
         (out / "scan.md").write_text(table(rows))
         plot(rows, out / "scan.png")
+    convergence(rows, out / "convergence.md", out / "convergence.png")
     return 0
 
 
