@@ -279,7 +279,7 @@ def convergence(rows, path_md, path_png):
     ax[2].set_xlabel("dr (mm)")
     ax[2].set_ylabel("SPH - reference (x/H)")
     ax[2].legend(fontsize=8)
-    fig.suptitle("periodic hill, in.hill's defaults, 1,500 s, against OpenFOAM (dotted: the 3 %% target; bands: "
+    fig.suptitle("periodic hill, in.hill's defaults, 1,500 s, against OpenFOAM (dotted: the 3 % target; bands: "
                  "the bubble's targets)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path_png, dpi=100)
