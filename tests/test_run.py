@@ -1,8 +1,9 @@
 """The package's one runner (sph3d.run.run_deck) and one log reader
 (sph3d.lammps_log) on real lmp runs: the Run it returns, the thermo tables of
-a log with two runs, a failed deck (raised with check, returned without), and
-a run killed at its timeout."""
+a log with two runs, a failed deck (raised with check, returned without), a
+run killed at its timeout, and a deck file edited while it runs."""
 
+import threading
 import time
 
 import numpy as np
@@ -59,3 +60,27 @@ def test_timeout_kills(tmp_path):
     with pytest.raises(TimeoutError, match="ran past"):
         run_deck(DECK, tmp_path, {"n1": 100000000}, progress=False, timeout=5)
     assert time.time() - t0 < 60      # killed at 5 s, not run to its end (hours)
+
+
+def test_deck_edited_during_the_run_is_not_read(tmp_path):
+    """run_deck runs a copy of a deck file: lmp reads its input as it goes, so
+    an edit of the file while a run is on would otherwise be read from the
+    offset it had reached. The deck sleeps 3 s at its start, its print lies
+    past the first 8 KiB (beyond what lmp's stdio reads ahead), and the file
+    is rewritten a second into the sleep: the run prints what was there when it
+    started. Run on the file itself, it prints the edit."""
+    pad = "".join("# padding line %04d, past the input's read-ahead buffer ..........\n" % i for i in range(160))
+    src = tmp_path / "src" / "in.edit"
+    src.parent.mkdir()
+    src.write_text(PREAMBLE + "shell sleep 3\n" + pad + 'print "WORD before"\n')
+    assert len(src.read_bytes()) > 8192
+    timer = threading.Timer(1.0, lambda: src.write_text(
+        PREAMBLE + "shell sleep 3\n" + pad + 'print "WORD after"\n'))
+    timer.start()
+    try:
+        r = run_deck(src, tmp_path / "run", progress=False)
+    finally:
+        timer.join()
+    text = r.log.read_text()
+    assert "WORD before" in text and "WORD after" not in text
+    assert (tmp_path / "run" / "in.edit").read_text().endswith('print "WORD before"\n')

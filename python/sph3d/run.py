@@ -3,6 +3,7 @@ the package (validations, benchmarks and tests use it)."""
 
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -69,6 +70,13 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
         (workdir / "in.deck").write_text(deck)
         deck = workdir / "in.deck"
     deck = Path(deck).resolve()
+    # lmp reads its input as it goes: a deck edited while it runs would be read half old, half new from
+    # the offset reached (a 2-mm hill run died so at its last tenth), so the run reads a copy in workdir
+    # (the decks name their shared pieces by ${edir} and run in workdir: the copy reads the same files)
+    copy = (workdir / deck.name).resolve()
+    if copy != deck:
+        shutil.copyfile(deck, copy)
+        deck = copy
     cmd = ["lmp", "-in", str(deck), "-log", str(log)] + (["-echo", echo] if echo else [])
     variables = dict(variables or {})
     # the decks include the shared pieces of examples/common
