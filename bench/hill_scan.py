@@ -174,8 +174,13 @@ def brief(res):
                      for s in res["stations"]]}
 
 
+def fmt(v, p="%.2f"):
+    """A figure for a table, '-' where there is none."""
+    return "-" if v is None else p % v
+
+
 def table(rows):
-    f = lambda v, p="%.3f": "-" if v is None else p % v  # noqa: E731
+    f = fmt
     out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) "
            "| separation / reattachment (x/H), first layer | the same, at the wall (the two layers extrapolated) "
            "| bulk error | steady change / its noise floor (U_b) | no-slip plane above the roof (dr) |",
@@ -232,7 +237,7 @@ def convergence(rows, path_md, path_png):
                  key=lambda t: -t[0])
     if not cur:
         return
-    f = lambda v, p="%.2f": "-" if v is None else p % v  # noqa: E731
+    f = fmt
     md = ["| dr | particles | steps | run time (s, %d ranks) | stations RMS mean / max (U_b) | within 3 %% "
           "| separation / reattachment at the wall (x/H; ref. %.2f / %.2f) | the estimator on the reference "
           "| first layer (ref. there) | steady change / floor (U_b) | bulk error | drag / ref. |"

@@ -276,11 +276,21 @@ def first_bubble(x, v):
     return sep, reat
 
 
-def floor_layers(frames, dr, bands=((0.0, 1.5), (1.5, 2.5))):
+BANDS = ((0.0, 1.5), (1.5, 2.5))    # the near-floor bands, in dr from the floor
+
+
+def floor_layers(frames, dr, bands=BANDS):
     """The fluid near the floor in bands of distance from it (along its normal,
     in dr), each band's tangential velocity binned in x by dr: a list of
     (separation x/H, reattachment x/H, (x/H, u_t/U_b), the band's mean distance m)
     per band (None where a band has no sign change or no particle)."""
+    return layers_from_sums(floor_sums(frames, dr, bands), dr)
+
+
+def floor_sums(frames, dr, bands=BANDS):
+    """floor_layers' sums over the frames, per band: (u_t summed per x bin of
+    dr, the counts, the distances summed, their count); sums of two sets of
+    frames add up to those of both."""
     floor = geometry.Profile.from_function(geometry.hill_floor, 0.0, geometry.HILL_L, periodic=True)
     nb = int(round(geometry.HILL_L / dr))
     top_d = max(b[1] for b in bands)
@@ -307,9 +317,15 @@ def floor_layers(frames, dr, bands=((0.0, 1.5), (1.5, 2.5))):
             np.add.at(cnt[j], k[m], 1)
             dsum[j] += float(dist[m].sum())
             dcnt[j] += int(m.sum())
+    return sums, cnt, dsum, dcnt
+
+
+def layers_from_sums(acc, dr):
+    """floor_layers from floor_sums' sums."""
+    sums, cnt, dsum, dcnt = acc
     out = []
-    xc = (np.arange(nb) + 0.5) * dr
-    for j in range(len(bands)):
+    xc = (np.arange(sums.shape[1]) + 0.5) * dr
+    for j in range(len(sums)):
         ok = cnt[j] > 0
         xj, uj = xc[ok], sums[j][ok] / cnt[j][ok]
         sep, reat = first_bubble(xj, uj)
@@ -413,15 +429,20 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
                          "height_over_H": p["height"].tolist(), "u_over_Ub": p["u"].tolist()})
     # the floor's fluid in two bands: the first layer (within 1.5 dr) and the second (1.5-2.5 dr); the sign
     # changes of each band's tangential velocity, and the wall's from the straight line through the two
-    layers = floor_layers(last, dr)
+    # (each half of the last tenth's frames too: how far the particle noise moves the wall values; the
+    # whole tenth's sums are the halves' added)
+    nh = max(1, len(last) // 2)
+    acc = [floor_sums(last[:nh], dr), floor_sums(last[nh:] or last, dr)]
+    halves = []
+    for a_ in acc:
+        (s1, r1, _, d1), (s2, r2, _, d2) = layers_from_sums(a_, dr)
+        halves.append([extrapolate_to_wall([(d1, s1), (d2, s2)]), extrapolate_to_wall([(d1, r1), (d2, r2)])])
+    if not last[nh:]:    # one frame: both halves are it
+        acc = acc[:1]
+    layers = layers_from_sums(tuple(sum(v) for v in zip(*acc)), dr)
     (sep1, reat1, (xw, utw), probe_d), (sep2, reat2, (xw2, utw2), probe_d2) = layers
     sep = extrapolate_to_wall([(probe_d, sep1), (probe_d2, sep2)])
     reat = extrapolate_to_wall([(probe_d, reat1), (probe_d2, reat2)])
-    # the same from each half of the last tenth's frames: how far the particle noise moves the wall values
-    halves = []
-    for part in (last[:max(1, len(last) // 2)], last[max(1, len(last) // 2):] or last):
-        (s1, r1, _, d1), (s2, r2, _, d2) = floor_layers(part, dr)
-        halves.append([extrapolate_to_wall([(d1, s1), (d2, s2)]), extrapolate_to_wall([(d1, r1), (d2, r2)])])
     # the reference seen the same ways: at the bands' mean distances (like with like), and the same
     # extrapolation from there (the estimator's own error on a known field)
     ref_at = [[reference_sign_change_at(ref, d, k) for d in (probe_d, probe_d2)] for k in (0, 1)]
@@ -431,8 +452,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     # first and the second half of the last tenth (RMS over a station's bins,
     # largest over the stations); steady_change_frames: the largest bin change
     # between its first and last frame (what was reported first; one frame
-    # carries the particle noise)
-    nh = max(1, len(last) // 2)
+    # carries the particle noise); nh: the halves' split (above)
     steady = max(c[0] for c in profile_change(station_profiles(last[:nh], dr, span, rprof),
                                               station_profiles(last[nh:], dr, span, rprof)).values())
     noise = steady_noise_floor(last, nh, rprof, dr, span)
@@ -465,7 +485,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
            "separation_halves_xH": [h[0] for h in halves], "reattachment_halves_xH": [h[1] for h in halves],
            "near_floor": [{"band_dr": list(b), "mean_distance_mm": None if d is None else d * 1e3,
                            "separation_xH": sp, "reattachment_xH": rt}
-                          for b, (sp, rt, _, d) in zip(((0.0, 1.5), (1.5, 2.5)), layers)],
+                          for b, (sp, rt, _, d) in zip(BANDS, layers)],
            "bulk_error": float(np.mean(flow[half, 1]) / umean_target - 1.0),
            "bulk_error_max": float(np.abs(flow[half, 1] / umean_target - 1.0).max()),
            "crest_bulk_over_Ub": crest, "steady_change": steady, "steady_change_frames": steady_frames,
