@@ -120,8 +120,10 @@ def test_ordered_summation_is_bit_exact_with_transport(tmp_path):
 
 def test_restart_keeps_the_shift(tmp_path):
     """du is in restart files (the fix property/atom the pair defines): 50 steps, write_restart,
-    read_restart, 50 more steps give the particles of 100 steps in one run to round-off (the plain
-    scheme does so bit for bit; here 1e-13 of the largest velocity is measured, tolerance 1e-10).
+    read_restart, 50 more steps give the particles of 100 steps in one run to round-off (1e-13 of the
+    largest velocity measured, tolerance 1e-10). Not bit for bit: particles that crossed a periodic face
+    are put back in the box at the restart's setup, earlier than in the one run, and their ghost images
+    differ in the last bit; the plain scheme stirred alike differs as much (docs/pair_sph3d.md).
     Restarting without du would move every particle by dt du less in its first step, which is
     dt^2 F_b/m, far above round-off (test_first_step_moves_by_the_background_force)."""
     L = N * DR
