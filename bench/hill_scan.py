@@ -180,7 +180,6 @@ def fmt(v, p="%.2f"):
 
 
 def table(rows):
-    f = fmt
     out = ["| run | particles | steps | run time (s) | station RMS mean / max (U_b) "
            "| separation / reattachment (x/H), first layer | the same, at the wall (the two layers extrapolated) "
            "| bulk error | steady change / its noise floor (U_b) | no-slip plane above the roof (dr) |",
@@ -196,11 +195,11 @@ def table(rows):
         out.append("| %s | %d | %d | %.0f | %.3f / %.3f | %s / %s (ref. there %s / %s) | %s / %s (ref. %.2f / %.2f) "
                    "| %.1e | %.4f / %s | %s |" % (
             name, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"],
-            f(first[0], "%.2f"), f(first[1], "%.2f"), f(rf.get("separation_at_probe_height_xH"), "%.2f"),
-            f(rf.get("reattachment_at_probe_height_xH"), "%.2f"),
-            f(r["separation_xH"] if two else None, "%.2f"), f(r["reattachment_xH"] if two else None, "%.2f"),
+            fmt(first[0], "%.2f"), fmt(first[1], "%.2f"), fmt(rf.get("separation_at_probe_height_xH"), "%.2f"),
+            fmt(rf.get("reattachment_at_probe_height_xH"), "%.2f"),
+            fmt(r["separation_xH"] if two else None, "%.2f"), fmt(r["reattachment_xH"] if two else None, "%.2f"),
             rf["separation_xH"], rf["reattachment_xH"], r["bulk_error"], r["steady_change"],
-            f(r.get("steady_noise_floor"), "%.4f"), f(r.get("roof_noslip_dr"), "%.2f")))
+            fmt(r.get("steady_noise_floor"), "%.4f"), fmt(r.get("roof_noslip_dr"), "%.2f")))
     return "\n".join(out) + "\n"
 
 
@@ -237,7 +236,6 @@ def convergence(rows, path_md, path_png):
                  key=lambda t: -t[0])
     if not cur:
         return
-    f = fmt
     md = ["| dr | particles | steps | run time (s, %d ranks) | stations RMS mean / max (U_b) | within 3 %% "
           "| separation / reattachment at the wall (x/H; ref. %.2f / %.2f) | the estimator on the reference "
           "| first layer (ref. there) | steady change / floor (U_b) | bulk error | drag / ref. |"
@@ -249,10 +247,10 @@ def convergence(rows, path_md, path_png):
                   "| %.4f / %.4f | %.1e | %.3f |" % (
             dr * 1e3, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"],
             r["station_rms_max_over_Ub"], sum(st["rms_over_Ub"] <= 0.03 for st in r["stations"]),
-            f(r["separation_xH"]), f(r["reattachment_xH"]), f(rf.get("separation_extrapolated_xH")),
-            f(rf.get("reattachment_extrapolated_xH")), f(r.get("separation_probe_xH")),
-            f(r.get("reattachment_probe_xH")), f(rf.get("separation_at_probe_height_xH")),
-            f(rf.get("reattachment_at_probe_height_xH")), r["steady_change"], r["steady_noise_floor"],
+            fmt(r["separation_xH"]), fmt(r["reattachment_xH"]), fmt(rf.get("separation_extrapolated_xH")),
+            fmt(rf.get("reattachment_extrapolated_xH")), fmt(r.get("separation_probe_xH")),
+            fmt(r.get("reattachment_probe_xH")), fmt(rf.get("separation_at_probe_height_xH")),
+            fmt(rf.get("reattachment_at_probe_height_xH")), r["steady_change"], r["steady_noise_floor"],
             r["bulk_error"], r["drag_over_reference"]))
     Path(path_md).write_text("\n".join(md) + "\n")
     import matplotlib
