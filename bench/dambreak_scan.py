@@ -129,7 +129,7 @@ def main():
         for dr in a.convergence:
             res = validate_dambreak("default", Path(a.work) / ("conv_%g" % dr), nprocs=a.np,
                                     extra={"dr": dr, "snapshots": "no"})
-            res.pop("series", None)
+            res.pop("_series", None)
             conv["%g" % dr] = {"figures": figures(res), "summary": res}
             print(dr, json.dumps(conv["%g" % dr]["figures"]), flush=True)
             write_json(conv, cpath)
@@ -145,7 +145,7 @@ def main():
         try:
             res = validate_dambreak("default", Path(a.work) / tag / name.replace(" ", "_").replace(",", ""),
                                     nprocs=a.np, extra=extra)
-            res.pop("series", None)
+            res.pop("_series", None)
             rows[name] = {"options": extra, "figures": figures(res), "summary": res}
         except RuntimeError as e:
             err = [l for l in str(e).splitlines() if "ERROR" in l] or str(e).splitlines()[-1:]

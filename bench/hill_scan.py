@@ -7,11 +7,12 @@ viscous forms: the convergence with dr and the error against run time
 
 Each run is `validate hill --size default` with the run's deck variables
 (1,500 s, 4 rows across the span, every other option the deck's). Writes
-OUT/scan.json (every run's summary without its field and profiles: those go to
-OUT/<name>.json with the picture OUT/<name>.png), OUT/scan.md (the table) and
-OUT/scan.png (station RMS against run time), and OUT/convergence.md/.png (the
-rows of in.hill's defaults at each dr: the convergence with dr and the error
-against run time). Rows are added to what is there.
+OUT/scan.json (every run's summary without its field and profiles: those stay
+in WORKDIR/<run>/hill.json with the picture hill.png), OUT/scan.md (the table)
+and OUT/scan.png (station RMS against run time), and OUT/convergence.png (the
+rows of in.hill's defaults at each dr; their table is rendered into
+docs/validation/hill.md by `python3 -m sph3d report`). Rows are added to what
+is there.
 """
 
 import argparse
@@ -316,15 +317,16 @@ def main():
             rows[name] = {"failed": str(e)[-300:], "options": var}
             print("%s: failed after %.0f s" % (name, time.time() - t0), flush=True)
         else:
-            write_json(res, out / ("%s.json" % slug(name)))
-            plot_hill(res, out / ("%s.png" % slug(name)))
+            # each run's own summary and picture stay with the run (the scan file holds its row)
+            write_json(res, Path(a.workdir) / slug(name) / "hill.json")
+            plot_hill(res, Path(a.workdir) / slug(name) / "hill.png")
             rows[name] = brief(res)
             print("%s: %.0f s, station RMS mean %.3f U_b" % (name, res["wall_s"], res["station_rms_mean_over_Ub"]),
                   flush=True)
         path.write_text(json.dumps(rows, indent=1))
         (out / "scan.md").write_text(table(rows))
         plot(rows, out / "scan.png")
-    convergence(rows, out / "convergence.md", out / "convergence.png")
+    convergence(rows, Path(a.workdir) / "convergence.md", out / "convergence.png")    # its table: docs/validation/hill.md
     return 0
 
 

@@ -2,7 +2,8 @@
     /usr/bin/python3 -m sph3d validate CASE [--size quick|default|paper] [--np N] --json FILE --plot FILE
         [--workdir DIR]
     /usr/bin/python3 -m sph3d vtk DUMP OUTDIR [--eos RHO0 C0 GAMMA] [--every N]
-    /usr/bin/python3 -m sph3d scene SCENE.toml -o scene.data [--deck in.scene]"""
+    /usr/bin/python3 -m sph3d scene SCENE.toml -o scene.data [--deck in.scene]
+    /usr/bin/python3 -m sph3d report [--check]    (the docs' tables from docs/results.json)"""
 
 import argparse
 import sys
@@ -13,6 +14,10 @@ from .validate import CASES, write_json
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["report"]:
+        from .report import main as report_main
+        return report_main(argv[1:])
     ap = argparse.ArgumentParser(prog="python3 -m sph3d")
     sub = ap.add_subparsers(dest="cmd", required=True)
     v = sub.add_parser("validate", help="run a validation case and compare with its reference")
@@ -37,6 +42,8 @@ def main(argv=None):
     sc.add_argument("scene")
     sc.add_argument("-o", "--output", required=True, help="the LAMMPS data file to write")
     sc.add_argument("--deck", default=None, help="the deck to write (default: in.scene beside the data file)")
+    sub.add_parser("report", help="render the tables of README.md and docs/ from docs/results.json (--check: "
+                                  "only compare)")
     a = ap.parse_args(argv)
     if a.cmd == "scene":
         from .scene import main_scene

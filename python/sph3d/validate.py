@@ -25,10 +25,13 @@ CASES = {"poiseuille": (poiseuille.validate_poiseuille, poiseuille.plot_poiseuil
 
 
 def write_json(res, path):
+    """The summary as JSON. Keys starting with "_" are the run's in-memory extras (the dam
+    break's plotted series, which its probe files hold) and stay out of it."""
     def conv(o):
         if isinstance(o, Path):
             return str(o)
         if isinstance(o, (np.floating, np.integer)):
             return o.item()
         raise TypeError(type(o))
+    res = {k: v for k, v in res.items() if not k.startswith("_")}
     Path(path).write_text(json.dumps(res, indent=1, default=conv))

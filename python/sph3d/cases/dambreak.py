@@ -173,14 +173,26 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
                     "pressures": str(wd / "dambreak.pressures"), "checks": str(wd / "dambreak.checks"),
                     "fluid_dump": str(wd / "dambreak.fluid.dump"), "log": res["log"],
                     "snapshots": sorted(str(p) for p in wd.glob("snap_*.png"))}
-    out["series"] = {"t": ts.tolist()}
-    for k, name in enumerate(HEIGHT_PROBES):
-        out["series"][name] = hts[:, k + 1].tolist()
-        out["series"][name + "_top"] = htop[:, k + 1].tolist()
-    out["series"]["tp"] = tp.tolist()
-    for k, name in enumerate(PRESSURE_PROBES[:2]):
-        out["series"][name] = prs[:, k + 1].tolist()
+    out["_series"] = probe_series(hts, htop, prs)    # for the plot; write_json leaves it out of the summary
     return out
+
+
+def probe_series(hts, htop, prs):
+    """The plotted series from the probe tables (time first, then H1..H4 / P1..P8)."""
+    out = {"t": hts[:, 0].tolist(), "tp": prs[:, 0].tolist()}
+    for k, name in enumerate(HEIGHT_PROBES):
+        out[name] = hts[:, k + 1].tolist()
+        out[name + "_top"] = htop[:, k + 1].tolist()
+    for k, name in enumerate(PRESSURE_PROBES[:2]):
+        out[name] = prs[:, k + 1].tolist()
+    return out
+
+
+def series_from_files(res, base):
+    """A committed summary's series, read back from the probe files it names
+    (relative to base, the summary's folder)."""
+    tabs = [analysis.read_ave_time(Path(base) / res["files"][k])[1] for k in ("heights", "heights_top", "pressures")]
+    return probe_series(*tabs)
 
 
 def plot_dambreak(res, path):
@@ -189,7 +201,7 @@ def plot_dambreak(res, path):
     import matplotlib.pyplot as plt
     te, h2e, h4e = marin_heights()
     tpe, p1e, p2e = marin_pressures()
-    s = res["series"]
+    s = res["_series"] if "_series" in res else series_from_files(res, res.get("_base", "."))
     fig, ax = plt.subplots(4, 1, figsize=(10, 12), sharex=True)
     xmax = max(6.0, res["tend"]) if res["tend"] > 1 else res["tend"] + 0.2
     for a, name, he in ((ax[0], "H4", h4e), (ax[1], "H2", h2e)):
