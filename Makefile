@@ -5,6 +5,7 @@
 #   make build   just the set-up and the library (build/libsph3d.so)
 #   make validate  the validation cases at their default size (long), into docs/validation
 #   make stress  the stability map (bench/stability.py), into docs/stability
+#   make report  the tables of README.md and docs/ rendered from the results named in docs/results.json
 #   make hill-reference  the periodic hill's OpenFOAM reference (installs openfoam; about 13 min)
 #   make bench   the benchmarks against LAMMPS's SPH package (builds it on first use), into docs/benchmarks
 #                (about 55 min here, half of it the paper's full case); make bench PARTS="peer scaling"
@@ -19,7 +20,7 @@ export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all setup build test demo validate bench bench-history clean install hill-reference stress
+.PHONY: all setup build test demo validate bench bench-history clean install hill-reference stress report
 
 all: build
 
@@ -61,6 +62,9 @@ validate: build
 	for c in floating sloshing wavemaker; do \
 	  $(PY) -W ignore -m sph3d validate $$c --size $(VSIZE) --np $(NP) \
 	    --json docs/validation/$$c/$(VSIZE).json --plot docs/validation/$$c/$(VSIZE).png || exit 1; done
+
+report:
+	$(PY) -m sph3d report
 
 hill-reference:
 	$(PY) tools/hill_reference.py --meshes 252x128 378x192

@@ -60,7 +60,7 @@ RUNS = [
 ]
 
 
-# 2026-12-20 (session 13): pair_style sph3d transport P_b (the transport velocity), P_b as a fraction of
+# 2026-12-20: pair_style sph3d transport P_b (the transport velocity), P_b as a fraction of
 # rho0 c0^2 (c0 = cfac x 1.5 U_b); with the plain scheme's rows it is compared with. `--transport` runs
 # these and writes OUT/transport.json and OUT/transport.md
 TRANSPORT_RUNS = [

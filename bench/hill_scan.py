@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
-# the runs before 2026-12-16 (session 9): the wall layers half a spacing behind the floor and the roof (the
+# the runs before 2026-12-16: the wall layers half a spacing behind the floor and the roof (the
 # block decks' layout) and the fluid-mean velocity held at 1.2869e-3 m/s (U_b x 2.035 H over the hill
 # polynomial's mean height)
 OLD = {"walldepth": 0.5, "umean": 1.2869e-3, "wallpull": "yes"}
@@ -52,11 +52,11 @@ RUNS = {
                                                         "taildt": 0.0, **OLD},
     "dr 2 mm, K 20, ddiff 0.2": {"dr": 0.002, "ddiff": 0.2, "taildt": 0.0, **OLD},
     "dr 2 mm, K 20, ddiff 0.05": {"dr": 0.002, "ddiff": 0.05, "taildt": 0.0, **OLD},
-    # 2026-12-16 (session 8): the deck's defaults (ddiff 0.05) with the last tenth sampled every 2 s
+    # 2026-12-16: the deck's defaults (ddiff 0.05) with the last tenth sampled every 2 s
     # (76 frames: the averages and the steady check with their noise floor), at 2 and 1.5 mm
     "dr 2 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, **OLD},
     "dr 1.5 mm, K 20, ddiff 0.05, tail 2 s": {"dr": 0.0015, "ddiff": 0.05, "taildt": 2.0, **OLD},
-    # 2026-12-16 (session 9): the wall layers on the floor and the roof (in.hill's walldepth 0, its default
+    # 2026-12-16: the wall layers on the floor and the roof (in.hill's walldepth 0, its default
     # since): the no-slip plane of these walls is the wall layer, which the runs above had half a spacing
     # outside the reference's walls; the held mean from the particles' volume
     "dr 2 mm, walls on the surface, tail 2 s": {"dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "yes"},
@@ -78,7 +78,7 @@ RUNS = {
                                                                "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2.52 mm, walls on the surface, wallpull no, tail 2 s": {"dr": 0.00252, "ddiff": 0.05, "taildt": 2.0,
                                                                 "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
-    # 2026-12-16 (session 10): wallpull no is a wall-only floor, so in the low pressure behind the crest the
+    # 2026-12-16: wallpull no is a wall-only floor, so in the low pressure behind the crest the
     # fluid next to the floor feels its fluid neighbours' pull with nothing from the wall to balance it
     # (2|p|/rho0^2 x m |sum of grad W over the wall side|, about 4e-4 m/s^2 at |p| = 1e-3 Pa by
     # tools/wall_corrugation.py, 100 times the driving gradient). A background pressure shifts every pressure alike; the reference's pressure range
@@ -105,11 +105,11 @@ RUNS = {
     # gives; a sensitivity diagnostic, not a candidate (figures against the Re = 50 reference): nu 9 % lower
     "dr 2 mm, walls on the surface, wallpull no, Re 55 diagnostic, tail 2 s": {
         "dr": 0.002, "ddiff": 0.05, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "Re": 55},
-    # 2026-12-16 (session 11): the excess is the pressure term's. On the channel started from disordered
+    # 2026-12-16: the excess is the pressure term's. On the channel started from disordered
     # particles (in.poiseuille -var jitter 0.25, Re 50, c0 = 20 u_max, ddiff 0.05: the hill's settings) the
     # pressure term of Eq. (8) carries a shear stress of 0.12-0.16 rho nu dU/dz that the lattice does not
     # (tools/shear_stress.py); the density diffusion damps it (0.06-0.09 at ddiff 0.2). The tail dump
-    # carries rho from this session on, for the same split on the hill
+    # carries rho from 2026-12-16 on, for the same split on the hill
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
         "dr": 0.002, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.1, tail 2 s": {
@@ -121,7 +121,7 @@ RUNS = {
         "dr": 0.002, "ddiff": 0.2, "c0": 0.027, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.4, tail 2 s": {
         "dr": 0.002, "ddiff": 0.4, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
-    # 2026-12-20 (session 12): ddiff 0.2 the deck's default (0.4 no better, less steady); its convergence
+    # 2026-12-20: ddiff 0.2 the deck's default (0.4 no better, less steady); its convergence
     # with dr (the 2-mm row is the one above)
     "dr 3.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
         "dr": 0.0035, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
@@ -130,8 +130,8 @@ RUNS = {
     "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, tail 2 s": {
         "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no"},
     # (results: the stations 0.037 / 0.027 / 0.022 / 0.025 U_b from 3.5 to 1.5 mm, the coarser two not steady;
-    # the bubble's rear at 4.0 H at 2 and 1.5 mm: docs/validation/README.md, sessions 11-12)
-    # 2026-12-20 (session 13): the transport velocity (pair_style sph3d transport P_b), P_b = 0.005 rho0 c0^2
+    # the bubble's rear at 4.0 H at 2 and 1.5 mm: docs/validation)
+    # 2026-12-20: the transport velocity (pair_style sph3d transport P_b), P_b = 0.005 rho0 c0^2
     # = 0.0065 Pa: the strength that on the disordered channel at c0 = 20 u_max and ddiff 0.2 lowered the
     # pressure term's stress (0.072 -> 0.045) without spoiling the profile (0.02 rho0 c0^2 spoiled it;
     # docs/validation/poiseuille/transport.md)
@@ -144,8 +144,8 @@ RUNS = {
         "dr": 0.00252, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
     "dr 1.5 mm, walls on the surface, wallpull no, ddiff 0.2, transport 0.0065 Pa, tail 2 s": {
         "dr": 0.0015, "ddiff": 0.2, "taildt": 2.0, "walldepth": 0.0, "clearance": 1.0, "wallpull": "no", "pextra": "transport 0.0065"},
-    # 2026-12-21 (session 14): the fluid half a spacing from the wall layers (clearance 0.5; in.hill's
-    # default from this session, the rows above have the former 1): on the sloped faces the first layer
+    # 2026-12-21: the fluid half a spacing from the wall layers (clearance 0.5; in.hill's
+    # default since, the rows above have the former 1): on the sloped faces the first layer
     # within 1.5 dr of the floor held 0.45-0.59 particles per dr^2 of wall against 0.98 on the flat floor
     # (the 2-mm transport run's last frame), the fluid's edge there half a spacing further out
     "dr 2 mm, walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s": {

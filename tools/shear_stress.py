@@ -21,7 +21,7 @@ the fluid particles within 2 dr of it. Averaged over the dump's last frames.
     hill: a hill run's tail dump (id x y z vx vz vy rho), the flat floor 2.6 < x/H < 6.4, planes c in H
         /usr/bin/python3 tools/shear_stress.py hill RUNDIR [--planes 0.3 0.5 2.3 2.6]
 
-(docs/validation/README.md, the hill, session 11: a sheared disordered particle
+(docs/validation, the hill: a sheared disordered particle
 arrangement carries part of its shear stress through the pressure term.)
 """
 
@@ -125,7 +125,7 @@ def main():
         planes = [c * H for c in (a.planes or (0.3, 0.5, 2.3, 2.6))]
         fr = frames(rd / "hill.tail.dump", a.frames)
         if fr[0][1].shape[1] < 8:
-            raise SystemExit("shear_stress: the tail dump has no densities (runs from 2026-12-16 session 11 on)")
+            raise SystemExit("shear_stress: the tail dump has no densities (runs from 2026-12-16 on)")
         # columns id x y z vx vz vy rho: velocities as (vx, vy, vz)
         fr = [(b, np.c_[x[:, :5], x[:, 6], x[:, 5], x[:, 7]]) for b, x in fr]
         out = split(fr, lambda x: np.ones(len(x), bool), (2.6 * H, 6.4 * H), planes, dr, h, nu, c0, mass[0],

@@ -21,8 +21,8 @@ used, which the runs hold within 0.3 %.
     /usr/bin/python3 tools/viscous_operator.py RUNDIR [--frame -1] [--K 20]
 
 RUNDIR holds hill.data (the particles as read) and hill.tail.dump (or
-hill.dump), as bench/hill_scan.py leaves them (docs/validation/README.md, the
-hill, session 11).
+hill.dump), as bench/hill_scan.py leaves them (docs/validation, the
+hill).
 """
 
 import argparse

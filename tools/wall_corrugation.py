@@ -12,7 +12,7 @@ the wall lattice's period dr, is a corrugation: a particle slower than its
 neighbours can sit in one of its wells. Both scale with P, the absolute
 pressure, which a background pressure raises. Printed per pascal, at several
 heights and lateral positions, beside the hill's viscous and driving
-accelerations (docs/validation/README.md, the hill, session 10).
+accelerations (docs/validation, the hill).
 
     /usr/bin/python3 tools/wall_corrugation.py [--dr 0.002]
 """

@@ -12,7 +12,7 @@ kept where their distance from every wall is at least ``clearance`` dr (1/2 by
 default: a flat wall through a lattice plane then gives the block decks'
 particles). The fluid's volume then fills the container exactly (what a free
 surface needs), but the no-slip plane of these walls is the wall layer (the
-particles at rest; the channel's exact parabola, docs/validation/README.md),
+particles at rest; the channel's exact parabola, docs/validation),
 half a spacing outside the surface. ``wall_depth=0`` puts the wall layer on
 the surface (the paper's "wall particles" on the wall, layers at depths k dr)
 and keeps the fluid a spacing from it: the no-slip plane on the surface, for
@@ -372,7 +372,7 @@ def hill_scene(dr, span, wall_depth=0.0, clearance=None):
     the hill's scene until 2026-12-21) the sloped faces' first layer held half
     the flat floor's particles per wall area (0.45-0.59 against 0.98 per dr^2
     within 1.5 dr, the 2-mm run's last frame), the fluid's edge half a spacing
-    further out: docs/validation, the hill, session 14."""
+    further out: docs/validation, the hill."""
     floor = Profile.from_function(hill_floor, 0.0, HILL_L, solid="below", periodic=True)
     roof = Profile.flat(HILL_TOP, 0.0, HILL_L, solid="above", periodic=True)
     if wall_depth not in (0.0, 0.5):    # the cells fit the height a whole number of times for these two

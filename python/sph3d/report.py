@@ -292,10 +292,13 @@ def t_stability(rec):
     for case, cells in by.items():
         d = next(c for c in cells if c["label"] == "default")
         failed = [c["label"] for c in cells if not c.get("finished")]
-        cfl_ok = [float(c["label"].split("=")[1]) for c in cells if c["label"].startswith("cfl=") and c.get("finished")]
+        cfl = sorted((float(c["label"].split("=")[1]), bool(c.get("finished"))) for c in cells
+                     if c["label"].startswith("cfl="))
+        below = [v for k, (v, ok) in enumerate(cfl) if all(o for _, o in cfl[:k + 1])]
         rows.append([case, len(cells), "yes" if d.get("finished") else "**no**", pct(d.get("max_drho")),
-                     f(max(cfl_ok), "%.1f") if cfl_ok else "-", ", ".join(failed) or "none"])
-    return table(["case", "cells", "defaults finish", "defaults: largest ρ/ρ₀ − 1", "largest CFL that finished",
+                     f(max(below), "%.1f") if below else "-", ", ".join(failed) or "none"])
+    return table(["case", "cells", "defaults finish", "defaults: largest ρ/ρ₀ − 1",
+                  "largest CFL with every smaller one finished",
                   "cells that did not finish"], rows) + source(rec, "stability")
 
 
@@ -407,15 +410,16 @@ def t_readme_validation(rec):
     rows = [
         ["channel, Re = 200 (§6)", "H/δr = %d" % p["N"], "steady L2 / u_max: %s (K = 20), %s (morris)"
          % (pct(p["l2"], "%.2f"), pct(g["l2"], "%.2f")), "≤ 1 %", where(rec["poiseuille_monaghan"]["machine"])],
-        ["serial vs parallel (§5.4)", "δr = 1 cm", "ordered: 1 = 2 = 4 ranks to %g; 2 ranks %.2f× (fast, rcb)"
-         % (par["ordered_largest_difference"], par["speedup_np2_balance"]), "bit for bit", where(par["machine"])],
+        ["serial vs parallel (§5.4)", "δr = 1 cm", "ordered: largest difference of 2 and 4 ranks from 1: %g; "
+         "2 ranks %.2f× (fast, rcb)" % (par["ordered_largest_difference"], par["speedup_np2_balance"]),
+         "0 (bit for bit)", where(par["machine"])],
         ["tank at rest, 10 s", "δr = 2 cm", "floor 0.1-s means %s … %s of ρ₀gd" % tuple(pct(x) for x in t["floor_rel_0.1s_means"]),
          "within 2 %", where(rec["tank"]["machine"])],
         ["periodic hill, Re = 50 (§7)", "δr = %g mm" % (hr["dr"] * 1e3),
          "stations %.4f U_b mean, %.4f largest; separation %.2f H, reattachment %.2f H (ref. %.2f / %.2f)"
          % (hr["station_rms_mean_over_Ub"], hr["station_rms_max_over_Ub"], hr["separation_xH"], hr["reattachment_xH"],
             hr["reference"]["separation_xH"], hr["reference"]["reattachment_xH"]),
-         "0.03 U_b; ±0.1 H / ±0.3 H", where(hr["machine"])],
+         "each station ≤ 0.03 U_b; ±0.1 H / ±0.3 H", where(hr["machine"])],
         ["MARIN dam break (§8)", "δr = 4 cm", "H2/H4 RMS 2.5–6 s %.3f / %.3f m, return wave %+.2f / %+.2f s"
          % (db["H2"]["rms_2.5_6"], db["H4"]["rms_2.5_6"], db["H2"]["lag_2.5_6"], db["H4"]["lag_2.5_6"]), "—",
          where(db["machine"])],

@@ -88,7 +88,7 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     if measure:
         cmd = ["/usr/bin/time", "-o", str(workdir / "time.txt"), "-f", "%M %e"] + cmd
     t0 = time.time()
-    # a session of its own, so that a timeout kills mpirun and every rank with it (SIGKILL)
+    # a process group of its own, so that a timeout kills mpirun and every rank with it (SIGKILL)
     proc = subprocess.Popen(cmd, cwd=workdir, env=env or lmp_env(), stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
     killed = []
@@ -145,7 +145,7 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
                 msg += ", %.3g particle-steps/s" % (particles * (step - step0) / max(now - t0, 1e-9))
                 print(msg, file=stream, flush=True)
         rc = proc.wait()
-    except BaseException:    # Ctrl-C or an error here: the run (its own session) must not outlive us
+    except BaseException:    # Ctrl-C or an error here: the run (its own process group) must not outlive us
         try:
             os.killpg(proc.pid, signal.SIGKILL)
         except ProcessLookupError:
