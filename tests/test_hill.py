@@ -4,7 +4,7 @@ real lmp on 2 ranks) and the committed Eulerian reference.
 - The quick run holds the flow rate: the fluid's mean velocity over the second
   half within 0.5 % of its target (the issue's budget), and loses no particle.
   It is not steady yet (a third of a viscous time H^2/nu): its profiles are
-  not compared here (docs/validation/README.md has the default size).
+  not compared here (the 3.5-mm run to 1,500 s below is).
 - The reference files parse, and the separation and reattachment points
   recomputed from the committed wall-velocity file (where the first cell's
   tangential velocity changes sign) are the recorded ones; the two finest
@@ -231,3 +231,34 @@ def test_hill_quick_holds_the_flow_rate(tmp_path):
         assert key in res, key
     assert [s["xH"] for s in res["stations"]] == [0.05, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]
     assert res["reference"]["separation_xH"] is not None
+
+
+def test_hill_at_3p5mm_within_the_convergence_budget(tmp_path):
+    """The periodic hill at dr = 3.5 mm (H/8), 1,500 s, in.hill's defaults otherwise, on 2 ranks (about two
+    minutes): the coarsest row of the convergence table (docs/validation/hill.md, hill/scan.json), run again.
+    Its bounds are that table's error budget at this dr:
+    - the stations' mean RMS against the reference at most the row's own (the discretisation error at H/8)
+      plus twice the row's steady change: at 1,500 s the flow still changes by that much between the halves
+      of its last tenth, so a run that differs by round-off (another host or rank count) may land anywhere
+      within it;
+    - separation and reattachment within the targets (0.1 H, 0.3 H) widened by the estimator's own bias at
+      this dr (the same estimator on the reference's field, the table's column);
+    - the flow rate held (0.5 %), nothing lost.
+    A wrong viscosity, a slipping wall or a broken flow-rate forcing moves the stations by several times
+    the budget (the table's rows of other options)."""
+    from sph3d.cases.hill import validate_hill
+    scan = json.loads((ROOT / "docs" / "validation" / "hill" / "scan.json").read_text())
+    idx = json.loads((ROOT / "docs" / "results.json").read_text())
+    row = scan["dr 3.5 mm" + idx["hill_rows_suffix"]]
+    res = validate_hill("default", tmp_path, nprocs=2, extra={"dr": 0.0035})
+    ref = res["reference"]
+    print("stations %.4f (row %.4f), separation %.3f, reattachment %.3f (ref. %.3f / %.3f)" % (
+        res["station_rms_mean_over_Ub"], row["station_rms_mean_over_Ub"], res["separation_xH"],
+        res["reattachment_xH"], ref["separation_xH"], ref["reattachment_xH"]))
+    assert res["particles"] == row["particles"] and res["lost"] == 0
+    assert abs(res["bulk_error"]) < 0.005
+    assert res["station_rms_mean_over_Ub"] <= row["station_rms_mean_over_Ub"] + 2 * row["steady_change"]
+    bias_sep = abs(ref["separation_extrapolated_xH"] - ref["separation_xH"])
+    bias_re = abs(ref["reattachment_extrapolated_xH"] - ref["reattachment_xH"])
+    assert abs(res["separation_xH"] - ref["separation_xH"]) <= 0.1 + bias_sep
+    assert abs(res["reattachment_xH"] - ref["reattachment_xH"]) <= 0.3 + bias_re

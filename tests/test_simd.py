@@ -4,7 +4,9 @@ same state bit for bit (the design: the same IEEE operations on each pair in
 the same order, no fused multiply-adds, sums kept sequential, compress-stores
 keeping the order), on 1 and 2 ranks, with each density-diffusion form; the
 path in use is what compute pair sph3d [6] and the log report; a word that
-is not a path is an error naming the keyword."""
+is not a path is an error naming the keyword. A path this CPU lacks is
+reported as skipped, with the reason (pytest -ra lists it), never passed
+silently."""
 
 import re
 
@@ -84,35 +86,43 @@ def run(tmp_path, path, np_=1, ddiff="", steps=30):
     return state(wd / "final.data"), rows, log, (x, t)
 
 
+def need(path):
+    have = cpu_paths()
+    if path not in have:
+        pytest.skip("this CPU has no %s path (its widest: %s): not run here" % (path, have[-1]))
+
+
 @pytest.mark.parametrize("ddiff", ["", "ddiff 0.1", "ddiff 0.1 ddiff_form fourtakas"])
 @pytest.mark.parametrize("np_", [1, 2])
-def test_every_path_gives_the_same_bits(tmp_path, np_, ddiff):
-    have = cpu_paths()
+@pytest.mark.parametrize("path", PATHS[1:])
+def test_every_path_gives_the_same_bits(tmp_path, path, np_, ddiff):
+    need(path)
     ref, ref_rows, _, _ = run(tmp_path, "portable", np_, ddiff)
     assert len(ref) == 400
-    for p in have[1:]:
-        got, rows, _, _ = run(tmp_path, p, np_, ddiff)
-        assert got == ref, "path %s departs from the portable one" % p
-        # the same pairs, entries and builds at the first and the last step
-        assert [r[:4] for r in rows] == [r[:4] for r in ref_rows]
+    got, rows, _, _ = run(tmp_path, path, np_, ddiff)
+    assert got == ref, "path %s departs from the portable one" % path
+    # the same pairs, entries and builds at the first and the last step
+    assert [r[:4] for r in rows] == [r[:4] for r in ref_rows]
 
 
-def test_lists_on_every_path_match_brute_force(tmp_path):
-    """The AVX-512 candidate test and selection against the numpy count of
+@pytest.mark.parametrize("path", PATHS)
+def test_lists_on_every_path_match_brute_force(tmp_path, path):
+    """Each path's candidate test and selection against the numpy count of
     test_pair_lists (every pair once): at step 0, before anything moves."""
-    for p in cpu_paths():
-        _, rows, _, (x, t) = run(tmp_path, p, 1, "", steps=0)
-        pairs, entries = int(float(rows[0][1])), int(float(rows[0][2]))
-        assert pairs == brute_counts(x, t, 2.5 * H), p
-        assert entries == brute_counts(x, t, 2.5 * H + SKIN), p
+    need(path)
+    _, rows, _, (x, t) = run(tmp_path, path, 1, "", steps=0)
+    pairs, entries = int(float(rows[0][1])), int(float(rows[0][2]))
+    assert pairs == brute_counts(x, t, 2.5 * H), path
+    assert entries == brute_counts(x, t, 2.5 * H + SKIN), path
 
 
-def test_path_reported(tmp_path):
+@pytest.mark.parametrize("path", PATHS)
+def test_path_reported(tmp_path, path):
+    need(path)
     have = cpu_paths()
-    for p in have:
-        _, rows, log, _ = run(tmp_path, p, 1, "", steps=0)
-        assert int(float(rows[0][4])) == PATHS.index(p)
-        assert "the hot loops on the %s path (this CPU's widest: %s)" % (p, have[-1]) in log
+    _, rows, log, _ = run(tmp_path, path, 1, "", steps=0)
+    assert int(float(rows[0][4])) == PATHS.index(path)
+    assert "the hot loops on the %s path (this CPU's widest: %s)" % (path, have[-1]) in log
 
 
 def test_auto_and_a_path_beyond_the_cpu(tmp_path, monkeypatch):

@@ -114,16 +114,63 @@ def test_validate_dambreak_quick(tmp_path):
     assert -0.137 - 1e-3 <= c["rho_dev_min"] < 0.0
 
 
+def record(case):
+    return json.loads((ROOT / "docs" / "validation" / case / "default.json").read_text())
+
+
 @pytest.mark.parametrize("case", ["floating", "sloshing", "wavemaker"])
 def test_moving_wall_plots_from_the_committed_results(tmp_path, case):
-    """The plots of the moving-wall cases drawn from their committed default results (docs/validation): the
-    JSON has what the docs quote, and the figure is written (their runs are tested in test_floating,
-    test_sloshing and test_wavemaker)."""
+    """The plots of the moving-wall cases drawn from their committed records (their runs are tested in
+    test_floating, test_sloshing and test_wavemaker; the records' figures below)."""
     from sph3d.validate import CASES
-    res = json.loads((ROOT / "docs" / "validation" / case / "default.json").read_text())
+    res = record(case)
     assert res["case"] == case and res["size"] == "default" and res["runs"]
-    for r in res["runs"].values():
-        assert r["wall_s"] > 0 and r["particles"] > 0 and r["fluid_lost" if case != "floating" else
-                                                          "fluid_inside_max"] == 0
     CASES[case][1](res, tmp_path / "p.png")
     assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_floating_record_meets_archimedes():
+    """The committed floating-box runs with the default wallrho extrapolate: the equilibrium draft within
+    2 % of the box's height of Archimedes' (the target of docs/validation/floating.md), nothing inside the
+    box; the 1.5 rho0 box rests on the floor within 0.1 dr (the contact wall's range, docs/moving_walls.md).
+    The Eq. (13) run is recorded as the contrast and must miss it (its drift is why extrapolate exists)."""
+    runs = record("floating")["runs"]
+    for name in ("dr0.025", "dr0.01875"):
+        assert abs(runs[name]["draft_error_over_H"]) <= 0.02, name
+    assert abs(runs["dr0.025_continuity"]["draft_error_over_H"]) > 0.02
+    dense = runs["dense_dr0.025"]
+    assert max(abs(z) for z in dense["rest_bottom_m"]) <= 0.1 * dense["variables"]["dr"]
+    assert all(r["fluid_inside_max"] == 0 for r in runs.values())
+
+
+def test_sloshing_record_follows_linear_theory():
+    """The committed sloshing runs (wallrho extrapolate) at 0.9 omega_1: the forced response within 15 % of
+    the theory's peak (RMS; the nonlinear terms at this steepness are a few per cent, the probe's 0.05 dr
+    under 1 %), the free period within 3 % of 2 pi/omega_1; the large stroke runs with nothing lost."""
+    runs = record("sloshing")["runs"]
+    for name in ("small_dr0.02", "small_dr0.0133", "small_dr0.01"):
+        assert runs[name]["rms_forced_over_peak"] <= 0.15, name
+        assert abs(runs[name]["free_period_over_linear"] - 1) <= 0.03, name
+    assert all(r["fluid_lost"] == 0 for r in runs.values())
+
+
+def test_wavemaker_record_converges_to_biesel():
+    """The committed wave-maker runs: no wave above Biesel's H/S by more than the probe's resolution plus
+    second-order terms (0.05 dr / H and 2 %: a dissipative scheme does not amplify); at T = 1 s the error
+    shrinks with each finer dr, and the two finest extrapolated as dr^2 (the observed trend) to dr = 0 lie
+    within the damping over the gauge's distance (the drop between the gauges, per metre, times x) plus 3 %."""
+    runs = record("wavemaker")["runs"]
+    for name, r in runs.items():
+        assert r["behind_piston_max"] == 0 and r["fluid_lost"] == 0, name
+        for g in r["gauges"].values():
+            assert g["H_over_S"] <= r["H_over_S_biesel"] * (1 + 0.05 * r["variables"]["dr"] / g["H_m"] + 0.02), name
+    series = sorted((r["variables"]["dr"], r) for r in runs.values() if r["period_s"] == 1.0)
+    for gauge in ("xg1", "xg2"):
+        err = [r["gauges"][gauge]["error"] for _, r in series]
+        assert all(abs(a) < abs(b) for a, b in zip(err, err[1:])), (gauge, err)   # finer is better
+        (d1, r1), (d2, r2) = series[0], series[1]
+        e1, e2 = r1["gauges"][gauge]["error"], r2["gauges"][gauge]["error"]
+        e0 = e1 - (e2 - e1) * d1 ** 2 / (d2 ** 2 - d1 ** 2)
+        g1, g2 = r1["gauges"]["xg1"], r1["gauges"]["xg2"]
+        damping_per_m = (g1["H_over_S"] - g2["H_over_S"]) / g1["H_over_S"] / (g2["x_m"] - g1["x_m"])
+        assert abs(e0) <= damping_per_m * r1["gauges"][gauge]["x_m"] + 0.03, (gauge, e0)

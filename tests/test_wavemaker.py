@@ -9,15 +9,23 @@ resolution study of docs/validation, "Moving and floating walls"):
 - the wave at the two gauges (1 and 1.5 m) has the paddle's frequency: the
   first harmonic fitted at omega holds most of the signal (the residual after
   removing it is under half of its variance);
-- its height is at most Biesel's H/S + 10 % (a dissipative scheme does not
-  amplify a wave; the budget: the probe's 0.05 dr = 1.25 mm is 7 % of the
-  wave's 1.8 cm, second-order terms at steepness H/L = 0.015 are 1-2 %) and at
-  least half of it: a piston that moves the wrong amount (fix move's lattice
-  units scale a displacement by the spacing, 0.025 here; a NULL component is
-  integrated with the fluid's forces) fails one or the other."""
+- its height against Biesel's H/S within an error budget: at most Biesel's plus
+  the probe's resolution (0.05 dr over the wave's height: 7 % here) and 2 % of
+  second-order terms at steepness H/L = 0.015 (a dissipative scheme does not
+  amplify a wave); at least Biesel's times (1 + e), e the error that the
+  committed finer runs (dr = 1.67 and 1.25 cm at the same gauge,
+  docs/validation/wavemaker/default.json) give when their dr^2 trend is
+  extrapolated to this dr, less the same probe and second-order terms. A
+  piston that moves the wrong amount (fix move's lattice units scale a
+  displacement by the spacing, 0.025 here; a NULL component is integrated with
+  the fluid's forces) is far outside."""
+
+import json
 
 import numpy as np
 import pytest
+
+from conftest import ROOT
 
 from sph3d.cases import wavemaker
 
@@ -32,12 +40,25 @@ def test_no_fluid_behind_the_piston(run):
     assert run["behind_piston_max"] == 0
 
 
+def predicted_error(gauge, dr):
+    """The committed finer runs' error at a gauge (T = 1 s), extrapolated as dr^2 to dr."""
+    runs = json.loads((ROOT / "docs" / "validation" / "wavemaker" / "default.json").read_text())["runs"]
+    (d1, e1), (d2, e2) = sorted((r["variables"]["dr"], r["gauges"][gauge]["error"]) for r in runs.values()
+                                if r["period_s"] == 1.0 and r["variables"]["dr"] < 0.02)
+    return e1 + (e2 - e1) * (dr ** 2 - d1 ** 2) / (d2 ** 2 - d1 ** 2)
+
+
 def test_the_wave_follows_biesel_within_the_bounds(run):
     theory = run["H_over_S_biesel"]
     assert theory == pytest.approx(1.015, rel=0.01)    # kd = 1.04 for T = 1 s at 0.2 m
+    dr = run["variables"]["dr"]
     for name, g in run["gauges"].items():
         assert g["periods"] >= 3, g
-        assert 0.5 * theory <= g["H_over_S"] <= 1.1 * theory, (name, g)
+        slack = 0.05 * dr / g["H_m"] + 0.02
+        lo = theory * (1 + predicted_error(name, dr) - slack)
+        hi = theory * (1 + slack)
+        print("%s: H/S %.3f, bounds %.3f .. %.3f (Biesel %.3f)" % (name, g["H_over_S"], lo, hi, theory))
+        assert lo <= g["H_over_S"] <= hi, (name, g)
 
 
 def test_the_wave_has_the_paddle_frequency(run):

@@ -145,7 +145,7 @@ PairList PairSPH3D::lists()
       own_built = neighbor->ncalls;
       // the first build of a run also looks for particles at one position (bad input); the
       // intrusion check runs at the first build and every tenth (a particle inside a wall stays
-      // there for many builds; checking every build cost 2 % of a dam-break step, docs/design.md)
+      // there for many builds; checking every build cost 2 % of a dam-break step, CHANGELOG.md 2026-12-16)
       const bool first = half.builds == builds_at_init;
       const double same2 = first ? 1.0e-12 * par.h * par.h : 0.0;
       const bool check = first || (half.builds - builds_at_init) % 10 == 0;
