@@ -7,7 +7,8 @@ u_x = y^2 and the particle at the centre more than 2.5 h from the block's
 faces, the viscous acceleration of the centre particle is nu lap u_x = 2 nu to
 round-off (1e-10) with kvisc lattice, and 2 nu x (K/K_lattice) with K = 20:
 about 7 % low at h/dr = 1.2. The K printed in the log equals an independent
-numpy lattice sum to 1e-12."""
+numpy lattice sum to 1e-12. The Morris form's acceleration equals its own
+numpy lattice sum to 1e-10 (0.3 % low at h/dr = 1.2, 1 % at 1.5)."""
 
 import re
 
@@ -37,8 +38,23 @@ def k_lattice(hfac, eta=0.1):
     return -4.0 / s
 
 
+def morris_lattice_laplacian(hfac, eta=0.1):
+    """The Morris form's estimate of lap(y^2) on the lattice, over its exact value 2."""
+    h = hfac * DR
+    n = int(np.ceil(2.5 * h / DR))
+    s = 0.0
+    for i in range(-n, n + 1):
+        for j in range(-n, n + 1):
+            for k in range(-n, n + 1):
+                x, y, z = i * DR, j * DR, k * DR
+                r = np.sqrt(x * x + y * y + z * z)
+                if 0 < r < 2.5 * h:
+                    s += DR ** 3 * SIGMA3 * dw(r / h) / h ** 4 / r * r * r * y * y / (r * r + (eta * h) ** 2)
+    return -s
+
+
 @pytest.mark.parametrize("hfac", [1.2, 1.5])
-@pytest.mark.parametrize("kvisc", ["lattice", "20"])
+@pytest.mark.parametrize("kvisc", ["lattice", "20", "morris"])
 def test_quadratic_flow_is_exact(tmp_path, hfac, kvisc):
     deck = PREAMBLE + SETUP + f"""region box block -0.1 0.1 -0.1 0.1 -0.1 0.1 units box
 create_box 1 box
@@ -49,7 +65,7 @@ mass 1 {1000.0 * DR ** 3}
 set group all sph/rho 1000.0
 variable ux atom y*y
 velocity all set v_ux 0 0 units box
-pair_style sph3d {hfac * DR} kvisc {kvisc}
+pair_style sph3d {hfac * DR} {"viscosity morris" if kvisc == "morris" else "kvisc " + kvisc}
 pair_coeff 1 1 fluid 1000 10 7 {NU}
 region mid sphere 0 0 0 {0.5 * DR} units box
 group mid region mid
@@ -63,7 +79,9 @@ run 0
     fx = float(lammps_log.column(log, "c_f")[-1])
     ax = fx / (1000.0 * DR ** 3)
     K = k_lattice(hfac)
-    if kvisc == "lattice":
+    if kvisc == "morris":    # its own lattice factor (test_poiseuille's prediction uses it)
+        assert abs(ax - 2 * NU * morris_lattice_laplacian(hfac)) < 1e-10 * 2 * NU
+    elif kvisc == "lattice":
         got = float(re.search(r"kvisc lattice = ([0-9.eE+-]+)", log).group(1))
         assert abs(got - K) < 1e-5 * K            # the log prints 6 digits
         assert abs(ax - 2 * NU) < 1e-10 * 2 * NU, (ax, 2 * NU)

@@ -15,29 +15,12 @@ coefficient (16 where 20 is meant: +25 %) or a wrong form is far outside.
 Measured 2026-12-14: +3.6 % (K = 20, h/dr = 1.5), +29.6 % (K = 16), +1.4 %
 (morris, h/dr = 1.2)."""
 
-import numpy as np
 import pytest
 
 from conftest import EXAMPLES, run_lmp
-from sph_reference import SIGMA3, dw
-from test_kvisc_lattice import DR, k_lattice
+from test_kvisc_lattice import k_lattice, morris_lattice_laplacian
 
 WALL_BUDGET = 4 * (1 / 8) / 24     # the no-slip plane within dr/8 of the fluid's boundary at each wall
-
-
-def morris_lattice_laplacian(hfac, eta=0.1):
-    """The Morris form's estimate of lap(y^2) = 2 on a cubic lattice, over 2."""
-    h = hfac * DR
-    n = int(np.ceil(2.5 * h / DR))
-    s = 0.0
-    for i in range(-n, n + 1):
-        for j in range(-n, n + 1):
-            for k in range(-n, n + 1):
-                x, y, z = i * DR, j * DR, k * DR
-                r = np.sqrt(x * x + y * y + z * z)
-                if 0 < r < 2.5 * h:
-                    s += DR ** 3 * SIGMA3 * dw(r / h) / h ** 4 / r * r * r * y * y / (r * r + (eta * h) ** 2)
-    return -s
 
 
 def predicted(v):
