@@ -86,6 +86,21 @@ CASES = [
      "fix sph3d/euler: fluid particle 1 left the box at step 1, t = 0.001: x = (10.5, 0.5, 0.5)"),
     (dict(extra="set atom 1 vz -1.0e308\nfix 1 all sph3d/euler\ntimestep 10\nrun 2"),
      "fix sph3d/euler: fluid particle 1 has a non-finite position, velocity or density at step 1"),
+    # one integrator a particle: a second fix sph3d/euler, or LAMMPS's own on the same fluid particles
+    (dict(extra="fix 1 all sph3d/euler\nfix 2 all sph3d/euler"),
+     "fix 2: fix 1 already integrates the densities and positions of pair_style sph3d: one SPH3D integrator a run"),
+    (dict(extra="fix 1 all sph3d/euler\nfix 2 all nve"),
+     "fix sph3d/euler: fix 2 (nve) also integrates 1 of its fluid particles: they would move twice a step"),
+    # a moving-wall group that holds fluid particles too (fix move must move boundary particles only)
+    (dict(extra="fix 1 all sph3d/euler\nfix 2 all move linear 1 0 0 units box"),
+     "fix sph3d/euler: fix 2 (move) also integrates 1 of its fluid particles: they would move twice a step"),
+    # the density diffusion beyond its explicit limit delta dt c0/h <= 0.42 (docs/pair_sph3d.md)
+    (dict(pair_style="pair_style sph3d 0.03 ddiff 50", extra="timestep 0.003"),
+     "pair_style sph3d: ddiff 50 with timestep (dt c0/h = 1) is beyond the density diffusion's explicit limit "
+     "ddiff dt c0/h <= 0.422"),
+    (dict(pair_style="pair_style sph3d 0.03 ddiff 2", extra="fix 1 all sph3d/dt"),
+     "pair_style sph3d: ddiff 2 with fix sph3d/dt's largest step (dt c0/h = 0.4) is beyond the density diffusion's "
+     "explicit limit"),
     # the adaptive time step
     (dict(extra="fix 1 all sph3d/dt cfl 0"), "fix sph3d/dt: cfl must be > 0, got 0"),
     (dict(extra="fix 1 all sph3d/dt visc -1"), "fix sph3d/dt: visc must be > 0, got -1"),
@@ -230,6 +245,72 @@ def test_2d_is_refused(tmp_path):
     assert "pair_style sph3d requires a 3d simulation (dimension 3), this one is 2d" in p.stdout + p.stderr
 
 
+@pytest.mark.parametrize("units", ["real", "metal", "cgs", "lj"])
+def test_units_other_than_si_are_refused(tmp_path, units):
+    """SPH3D applies no unit conversion (f/m is taken as an acceleration in m/s^2): any units but si is an error."""
+    deck = BASE.format(**GOOD).replace("units si\n", "units %s\n" % units)
+    p = run_lmp(deck, tmp_path, check=False)
+    assert p.returncode != 0
+    assert ("pair_style sph3d: units %s is not supported: SPH3D takes lengths, times, masses and pressures in SI "
+            "and applies no unit conversion (use units si)" % units) in p.stdout + p.stderr
+
+
+def restart_file(tmp_path, extra=""):
+    """A restart file of the base deck (with a fix of extra), written by this SPH3D."""
+    deck = BASE.format(**dict(GOOD, boundary="p p p", extra=extra + "\nfix 1 all sph3d/euler")).replace(
+        "run 0", "run 0\nwrite_restart r.bin")
+    run_lmp(deck, tmp_path)
+    return tmp_path / "r.bin"
+
+
+def read_back(tmp_path, extra=""):
+    deck = PREAMBLE + "read_restart r.bin\ncomm_modify vel yes\n%s\nfix 1 all sph3d/euler\nrun 0\n" % extra
+    return run_lmp(deck, tmp_path, check=False)
+
+
+def test_restart_reads_back(tmp_path):
+    restart_file(tmp_path, "fix 3 all sph3d/flowrate x 1")
+    p = read_back(tmp_path, "fix 3 all sph3d/flowrate x 1")
+    assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+
+
+def test_restart_without_the_format_tag_is_refused(tmp_path):
+    """A restart whose pair data do not start with SPH3D's tag (written before the tag existed, when the first
+    value was h) is a clear error, not settings read out of place."""
+    import struct
+    path = restart_file(tmp_path)
+    data = path.read_bytes()
+    tag = struct.pack("<ii", 0x53504833, 2)
+    assert data.count(tag) == 1
+    path.write_bytes(data.replace(tag, struct.pack("<d", 0.03)))    # as an untagged file begins: with h
+    p = read_back(tmp_path)
+    assert p.returncode != 0
+    assert "pair_style sph3d: this restart file's pair data carry no SPH3D format tag" in p.stdout + p.stderr
+
+
+def test_restart_of_another_format_is_refused(tmp_path):
+    import struct
+    path = restart_file(tmp_path)
+    data = path.read_bytes()
+    path.write_bytes(data.replace(struct.pack("<ii", 0x53504833, 2), struct.pack("<ii", 0x53504833, 7)))
+    p = read_back(tmp_path)
+    assert p.returncode != 0
+    assert "pair_style sph3d: this restart file's pair data are of format 7, this SPH3D reads format 2" in \
+        p.stdout + p.stderr
+
+
+def test_flowrate_restart_of_another_format_is_refused(tmp_path):
+    import struct
+    path = restart_file(tmp_path, "fix 3 all sph3d/flowrate x 1")
+    data = path.read_bytes()
+    tag = struct.pack("<dd", 53504833.0, 2.0)
+    assert data.count(tag) == 1
+    path.write_bytes(data.replace(tag, struct.pack("<dd", 0.0, 0.0)))
+    p = read_back(tmp_path, "fix 3 all sph3d/flowrate x 1")
+    assert p.returncode != 0
+    assert "fix sph3d/flowrate: this restart file's state of fix 3 is not of format 2" in p.stdout + p.stderr
+
+
 def test_good_deck_runs(tmp_path):
     # the base deck itself is valid: each case above fails for its own reason
     p = run_lmp(BASE.format(**GOOD), tmp_path, check=False)
@@ -243,11 +324,8 @@ WARNINGS = [
     (dict(), "pair_style sph3d: no fix sph3d/euler: the densities are not integrated"),
     (dict(extra="group f type 1\nfix 1 f sph3d/euler"),
      "fix sph3d/euler: 1 wall or fictitious particles are not in group f: their densities stay fixed"),
-    (dict(extra="fix 1 all sph3d/euler\nfix 2 all nve"),
-     "fix sph3d/euler: fix 2 (nve) also integrates 1 of its fluid particles: they move twice a step"),
-    # a moving-wall group that holds fluid particles too (fix move must move boundary particles only)
-    (dict(extra="fix 1 all sph3d/euler\nfix 2 all move linear 1 0 0 units box"),
-     "fix sph3d/euler: fix 2 (move) also integrates 1 of its fluid particles: they move twice a step"),
+    (dict(pair_style="pair_style sph3d 0.03 ddiff 0.5"),
+     "pair_style sph3d: ddiff 0.5 is beyond the usual 0.05-0.2"),
 ]
 
 

@@ -10,6 +10,7 @@ about 7 % low at h/dr = 1.2. The K printed in the log equals an independent
 numpy lattice sum to 1e-12. The Morris form's acceleration equals its own
 numpy lattice sum to 1e-10 (0.3 % low at h/dr = 1.2, 1 % at 1.5)."""
 
+import itertools
 import re
 
 import numpy as np
@@ -22,35 +23,26 @@ from sph3d import lammps_log
 DR, NU = 0.01, 1.0e-3
 
 
-def k_lattice(hfac, eta=0.1):
+def lattice_pairs(hfac):
+    """(x, y, r^2 + eta^2 h^2, F = W'(r)/r) of the lattice neighbours of a particle within the support,
+    eta = 0.1 as the style's default."""
     h = hfac * DR
     n = int(np.ceil(2.5 * h / DR))
-    s = 0.0
-    for i in range(-n, n + 1):
-        for j in range(-n, n + 1):
-            for k in range(-n, n + 1):
-                x, y, z = i * DR, j * DR, k * DR
-                r = np.sqrt(x * x + y * y + z * z)
-                if r == 0 or r >= 2.5 * h:
-                    continue
-                F = SIGMA3 * dw(r / h) / h ** 4 / r
-                s += DR ** 3 * F * x * x * y * y / (r * r + (eta * h) ** 2)
-    return -4.0 / s
+    for i, j, k in itertools.product(range(-n, n + 1), repeat=3):
+        x, y, z = i * DR, j * DR, k * DR
+        r = np.sqrt(x * x + y * y + z * z)
+        if 0 < r < 2.5 * h:
+            yield x, y, r * r, r * r + (0.1 * h) ** 2, SIGMA3 * dw(r / h) / h ** 4 / r
 
 
-def morris_lattice_laplacian(hfac, eta=0.1):
+def k_lattice(hfac):
+    """The K that makes the paper's viscous form exact on the lattice for u_x = y^2."""
+    return -4.0 / sum(DR ** 3 * F * x * x * y * y / reg for x, y, _, reg, F in lattice_pairs(hfac))
+
+
+def morris_lattice_laplacian(hfac):
     """The Morris form's estimate of lap(y^2) on the lattice, over its exact value 2."""
-    h = hfac * DR
-    n = int(np.ceil(2.5 * h / DR))
-    s = 0.0
-    for i in range(-n, n + 1):
-        for j in range(-n, n + 1):
-            for k in range(-n, n + 1):
-                x, y, z = i * DR, j * DR, k * DR
-                r = np.sqrt(x * x + y * y + z * z)
-                if 0 < r < 2.5 * h:
-                    s += DR ** 3 * SIGMA3 * dw(r / h) / h ** 4 / r * r * r * y * y / (r * r + (eta * h) ** 2)
-    return -s
+    return -sum(DR ** 3 * F * r2 * y * y / reg for _, y, r2, reg, F in lattice_pairs(hfac))
 
 
 @pytest.mark.parametrize("hfac", [1.2, 1.5])

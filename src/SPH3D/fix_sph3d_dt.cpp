@@ -80,6 +80,10 @@ void FixSPH3DDt::init()
       c0max = std::fmax(c0max, p.c0[i]);
       numax = std::fmax(numax, p.nu[i]);
     }
+  // the largest step it can take, as a CFL coefficient, against the density diffusion's limit
+  double cmax = c_cfl;
+  if (dtmax > 0.0) cmax = std::fmin(cmax, dtmax * c0max / h);
+  pair->check_ddiff_step(-cmax, "fix sph3d/dt's largest step");
 }
 
 /* ---------------------------------------------------------------------- */

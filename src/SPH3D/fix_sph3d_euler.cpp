@@ -67,7 +67,7 @@ void FixSPH3DEuler::init()
   pair = PairSPH3D::require(lmp, "fix sph3d/euler");
   if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
   dt = update->dt;
-  pair->integrate_density_by_fix();    // Eq. (7) is evaluated here, before the forces
+  pair->integrate_density_by_fix(id);    // Eq. (7) is evaluated here, before the forces; one such fix
 
   // boundary particles outside the group keep their density for ever (the
   // paper's walls evolve by Eq. 13): say so
@@ -91,7 +91,7 @@ void FixSPH3DEuler::init()
                  group->names[f->igroup], nfluid);
   }
 
-  // another integrator moving the same fluid particles moves them twice a step
+  // another integrator moving the same fluid particles would move them twice a step: an error
   for (int m = 0; m < modify->nfix; m++) {
     Fix *f = modify->fix[m];
     if (f == this || !f->time_integrate) continue;
@@ -99,9 +99,9 @@ void FixSPH3DEuler::init()
     for (int i = 0; i < atom->nlocal; i++)
       if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit) && pair->is_fluid(atom->type[i])) mine++;
     MPI_Allreduce(&mine, &both, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    if (both > 0 && comm->me == 0)
-      error->warning(FLERR, "fix sph3d/euler: fix {} ({}) also integrates {} of its fluid particles: they move "
-                     "twice a step", f->id, f->style, both);
+    if (both > 0)
+      error->all(FLERR, "fix sph3d/euler: fix {} ({}) also integrates {} of its fluid particles: they would move "
+                 "twice a step (give each particle one integrator)", f->id, f->style, both);
   }
 }
 

@@ -137,6 +137,9 @@ void PairSPH3D::settings(int narg, char **arg)
     } else if (key == "ddiff") {
       p.ddiff = utils::numeric(FLERR, val, false, lmp);
       if (!(p.ddiff >= 0.0)) error->all(FLERR, "pair_style sph3d: ddiff delta must be >= 0, got {}", val);
+      if (p.ddiff > 0.2 && comm->me == 0)
+        error->warning(FLERR, "pair_style sph3d: ddiff {} is beyond the usual 0.05-0.2 (the validated decks use "
+                       "0.1-0.2): the diffusion then damps the flow as well as the density noise", val);
     } else if (key == "ddiff_form") {
       p.ddiff_form = 1 + choice(key, val, {"molteni", "fourtakas"});    // DD_MOLTENI, DD_FOURTAKAS
     } else if (key == "wall") {
@@ -298,13 +301,30 @@ std::vector<Field> type_fields(Params &p, int t)
 }
 }    // namespace
 
+// the restart data start with a tag and the format's version: a file of another format (one written
+// before the version existed, whose first value is h, or of a later SPH3D) is an error, not garbage
+static const int RESTART_TAG = 0x53504833;    // "SPH3"
+static const int RESTART_VERSION = 2;         // 2: 2026-12-22, the first with the tag (1: the fields below, untagged)
+
 void PairSPH3D::write_restart_settings(FILE *fp)
 {
+  const int head[2] = {RESTART_TAG, RESTART_VERSION};
+  fwrite(head, sizeof(int), 2, fp);
   for (const Field &f : setting_fields(par)) fwrite(f.p, f.size, 1, fp);
 }
 
 void PairSPH3D::read_restart_settings(FILE *fp)
 {
+  int head[2] = {0, 0};
+  if (comm->me == 0) utils::sfread(FLERR, head, sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(head, 2, MPI_INT, 0, world);
+  if (head[0] != RESTART_TAG)
+    error->all(FLERR, "pair_style sph3d: this restart file's pair data carry no SPH3D format tag: it was written "
+               "by an SPH3D before 2026-12-22 (untagged format 1) and cannot be read by this one (format {}); "
+               "rerun from a data file (write_data with the SPH3D that wrote it)", RESTART_VERSION);
+  if (head[1] != RESTART_VERSION)
+    error->all(FLERR, "pair_style sph3d: this restart file's pair data are of format {}, this SPH3D reads format {}",
+               head[1], RESTART_VERSION);
   for (const Field &f : setting_fields(par)) {
     if (comm->me == 0) utils::sfread(FLERR, f.p, f.size, 1, fp, nullptr, error);
     MPI_Bcast(f.p, 1, f.type, 0, world);

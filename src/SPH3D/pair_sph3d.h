@@ -31,6 +31,7 @@
 #include "sph3d_half_list.h"
 #include "sph3d_params.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -64,7 +65,11 @@ class PairSPH3D : public Pair {
   const SPH3D::Params &params() const { return par; }    // final after init_style
   int is_fluid(int itype) const { return par.kind[itype] == SPH3D::FLUID; }
   bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
-  void integrate_density_by_fix();     // from a fix's init(): it calls the two below each step
+  // from a fix's init(): it calls the two below each step; a second fix is an error
+  void integrate_density_by_fix(const char *fix_id);
+  // the density diffusion's explicit limit, delta dt c0/h <= DDIFF_LIMIT, for a step dt (or a CFL
+  // coefficient C = dt c0/h when dt < 0); an error naming who set the step
+  void check_ddiff_step(double dt_or_cfl, const char *who);
   void continuity();                   // step 3: Eq. (7) into atom->drho of owned particles
   // step 3: rho += dt drho of the owned particles in groupbit (Eqs. 7 and 13),
   // boundary particles held at rho >= rho0 unless 'walltension yes', fluid ones
@@ -117,6 +122,7 @@ class PairSPH3D : public Pair {
   void fluid_in_wall(int i, int j);
   int any_viscosity;
   int fix_integrates;       // 1: a fix calls continuity() and update_density() (step 3)
+  std::string integrator_id;    // that fix's ID
   int warned_integrator;    // the no-integrator warning given this run
   const double *gvec;       // fix gravity's acceleration vector, or nullptr
   double gzero[3];

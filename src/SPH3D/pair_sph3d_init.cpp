@@ -14,7 +14,9 @@
 #include "modify.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -25,6 +27,10 @@ using namespace SPH3D;
 
 void PairSPH3D::init_style()
 {
+  // every coefficient is taken in SI and no LAMMPS unit factor (ftm2v, nktv2p) is applied
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "pair_style sph3d: units {} is not supported: SPH3D takes lengths, times, masses and "
+               "pressures in SI and applies no unit conversion (use units si)", update->unit_style);
   if (domain->dimension != 3)
     error->all(FLERR, "pair_style sph3d requires a 3d simulation (dimension 3), this one is {}d",
                domain->dimension);
@@ -73,6 +79,9 @@ void PairSPH3D::init_style()
                  reach, prd[d], "xyz"[d]);
 
   fix_integrates = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
+  integrator_id.clear();
+  // the density diffusion's explicit limit at the step of the deck (an adaptive step checks its own)
+  if (par.ddiff > 0.0 && modify->find_fix_by_style("^sph3d/dt") < 0) check_ddiff_step(update->dt, "timestep");
   warned_integrator = 0;
   own_list = !par.ordered && force->newton_pair && !foreign_exclusions();
   half.simd = simd_path;
@@ -109,9 +118,36 @@ void PairSPH3D::init_style()
    to it. Reset by init_style, which runs before the fixes' init.
 ------------------------------------------------------------------------- */
 
-void PairSPH3D::integrate_density_by_fix()
+void PairSPH3D::integrate_density_by_fix(const char *fix_id)
 {
+  if (fix_integrates)
+    error->all(FLERR, "fix {}: fix {} already integrates the densities and positions of pair_style sph3d: one "
+               "SPH3D integrator a run (two would move each particle twice a step)", fix_id, integrator_id);
   fix_integrates = 1;
+  integrator_id = fix_id;
+}
+
+/* ----------------------------------------------------------------------
+   the density diffusion term of Eq. (7), drho_a/dt = delta h c0 sum_b V_b
+   psi_ab 2 F r^2/(r^2 + eta^2 h^2), is a diffusion whose largest eigenvalue
+   on a cubic lattice is 4.74/h^2 (at the zone corner; 4.74 for h/dr = 1 to 2,
+   docs/pair_sph3d.md): explicit Euler keeps it stable while
+   dt delta h c0 4.74/h^2 <= 2, i.e. delta C <= 0.42 with C = dt c0/h
+------------------------------------------------------------------------- */
+
+static const double DDIFF_LIMIT = 2.0 / 4.74;
+
+void PairSPH3D::check_ddiff_step(double dt_or_cfl, const char *who)
+{
+  if (!(par.ddiff > 0.0)) return;
+  double c0max = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (is_fluid(i)) c0max = std::max(c0max, par.c0[i]);
+  const double C = dt_or_cfl < 0.0 ? -dt_or_cfl : dt_or_cfl * c0max / par.h;
+  if (par.ddiff * C > DDIFF_LIMIT)
+    error->all(FLERR, "pair_style sph3d: ddiff {} with {} (dt c0/h = {:.4g}) is beyond the density "
+               "diffusion's explicit limit ddiff dt c0/h <= {:.3f}: lower ddiff (0.05-0.2 is usual) or the step",
+               par.ddiff, who, C, DDIFF_LIMIT);
 }
 
 /* ----------------------------------------------------------------------
