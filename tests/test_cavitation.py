@@ -1,5 +1,6 @@
-"""pair_style sph3d cavitation P: fluid densities are held where the equation
-of state (Eq. 2) gives p = P.
+"""pair_style sph3d cavitation P|none: fluid densities are held where the
+equation of state (Eq. 2) gives p = P (by default the higher of water's vapour
+pressure and half the EOS's limit; none: no floor).
 
 An expanding fragment (a 5 x 5 x 5 block of fluid given the velocity
 u = k (r - r_c), k = 15 /s, no walls, no gravity) is what broke the dam break
@@ -57,7 +58,7 @@ def test_cavitation_floor(tmp_path):
     B = 1000.0 * 1.0 ** 2 / 7.0
     P = -50.0
     floor = 1000.0 * (1.0 + P / B) ** (1.0 / 7.0)
-    free = final_rho(tmp_path / "free", "densitybound 0.05 none")    # no hard bound: the paper's scheme
+    free = final_rho(tmp_path / "free", "cavitation none densitybound 0.05 none")    # no floor, no hard bound
     cav = final_rho(tmp_path / "cav", "cavitation %g" % P)
     # the paper's scheme: the fragment's density falls far below the floor
     assert free.min() < 0.8 * 1000.0, free.min()
@@ -71,12 +72,12 @@ def test_cavitation_floor(tmp_path):
 
 
 def test_density_bound_stops_the_runaway(tmp_path):
-    """Without the floor and with the default densitybound (W 0.1, H 0.3) the same
+    """Without the floor (cavitation none) and with the default densitybound (W 0.1, H 0.3) the same
     fragment first warns (once) and then stops at |rho/rho0 - 1| > 0.3 with an
     error naming the particle, the step and its density: without any bound it
     falls to about 0.5 rho0 within the run's 200 steps (the test above), so it
     crosses 0.9 and 0.7 rho0 on the way."""
-    p = run_lmp(DECK.format(extra=""), tmp_path, check=False)
+    p = run_lmp(DECK.format(extra="cavitation none"), tmp_path, check=False)
     out = p.stdout + p.stderr
     assert p.returncode != 0, out[-2000:]
     assert out.count("WARNING: pair_style sph3d: at step") == 1, out[-3000:]
@@ -86,3 +87,15 @@ def test_density_bound_stops_the_runaway(tmp_path):
     assert m, out[-3000:]
     assert 0 < int(m.group(2)) < 200 and float(m.group(4)) < -0.3
     assert abs(float(m.group(3)) / 1000.0 - 1.0 - float(m.group(4))) < 1e-3
+
+
+def test_default_floor_is_the_vapour_pressure_or_half_the_eos_limit(tmp_path):
+    """Without the keyword the floor is P = max(-9.9e4 Pa, -B/2): water's vapour pressure against the
+    atmosphere, or half the EOS's limit -B (rho -> 0) where that is higher, as the decks set it. Here
+    B = 142.9 Pa, so P = -B/2 and the floor is rho0 (1/2)^(1/7) = 0.9057 rho0: the fragment reaches it."""
+    B = 1000.0 / 7.0
+    floor = 1000.0 * 0.5 ** (1.0 / 7.0)
+    rho = final_rho(tmp_path, "densitybound 0.2 none")
+    assert rho.min() >= floor * (1.0 - 1e-12) and np.isclose(rho.min(), floor, rtol=1e-12, atol=0.0)
+    log = (tmp_path / "log.lammps").read_text()
+    assert "cavitation at p = %.6g: fluid type 1 held at rho >= %.6g" % (-0.5 * B, floor) in log

@@ -1,7 +1,9 @@
 """Water at rest in a tank of wall + 3 fictitious layers under gravity
 (examples/tank with its default options: 0.4 x 0.4 m, 0.3 m deep, dr = 2 cm,
-c0 = 10 sqrt(2 g d), ddiff 0.1 in the hydrostatic (Fourtakas) form, every
-particle started hydrostatically) for 10 s on 2 ranks.
+c0 = 10 sqrt(2 g d), every particle started hydrostatically) for 10 s on 2
+ranks, its pair style written with nothing but `pair_style sph3d h ddiff 0.1`:
+the style's defaults (the hydrostatic diffusion form under gravity) must hold
+water at rest.
 
 - It stays at rest: the largest particle speed stays below 5 % of
   sqrt(2 g d) = 2.43 m/s, i.e. 0.121 m/s (measured 2026-12-15: 0.094 m/s, the
@@ -11,7 +13,7 @@ particle started hydrostatically) for 10 s on 2 ranks.
   wall) read over 0.1-s windows, as a pressure sensor integrates, stays within
   2 % of rho0 g d for the whole 10 s (the issue's budget; measured 2026-12-15:
   +0.1 % to +1.7 %, single 0.01-s samples within 2.2 %). With the Molteni form
-  the floor read 22 % low at 9.7 s (docs/validation/README.md).
+  the floor read 22 % low at 9.7 s (docs/validation/tank.md).
 - Nothing leaves: every fluid particle stays inside the tank's faces.
 - fix sph3d/euler's running density extremes (f_ID[1], f_ID[2]) bound every
   fluid density of the last state, and they are those of water at rest: the
@@ -33,8 +35,11 @@ D, L, G, RHO0 = 0.3, 0.4, 9.81, 1000.0
 def test_tank_at_rest(tmp_path):
     text = (EXAMPLES / "tank" / "in.tank").read_text().replace(
         "variable edir   index ..", "variable edir   index %s" % EXAMPLES)
+    text += '\nprint "SPH3D_PFORM [${pform}]"'
     text += '\nprint "SPH3D_EXTREMES $(f_step[1]:%.12g) $(f_step[2]:%.12g)"\n'
     run_lmp(text, tmp_path, np_=2, vars_={"tend": 10.0})
+    # the deck's pair style had no option beyond 'ddiff 0.1' (its pform, the other options, empty)
+    assert "SPH3D_PFORM []" in (tmp_path / "log.lammps").read_text()
     a = np.loadtxt(tmp_path / "tank.pressures")     # time, floor, side wall, interior, corner, KE, max speed
     assert a[-1, 0] > 10.0 - 0.011
     vmax = a[:, 6].max()

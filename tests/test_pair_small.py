@@ -126,17 +126,19 @@ def test_wallpull_no(lammps_instance, with_fix, summation):
     assert np.max(np.abs(drho - dr)) <= 1e-12 * np.max(np.abs(dr))
 
 
+@pytest.mark.parametrize("form", ["ddiff_form fourtakas", ""])
 @pytest.mark.parametrize("case", ["two fluid", "three with wall"])
 @pytest.mark.parametrize("with_fix,summation", [(False, "fast"), (True, "fast"), (True, "ordered")])
-def test_hydrostatic_diffusion(lammps_instance, case, with_fix, summation):
+def test_hydrostatic_diffusion(lammps_instance, case, with_fix, summation, form):
     """ddiff_form fourtakas: the gravity of the deck's fix gravity (tilted here, so
-    that every component counts) enters the diffusion as the reference says."""
+    that every component counts) enters the diffusion as the reference says; with a
+    fix gravity it is also the form taken when ddiff_form is not given."""
     parts = CASES[case]
     g = np.array([1.0, -2.0, -9.0])
     # fix gravity takes a magnitude and a direction; its vector is their product (to round-off)
     fixline = "fix g all gravity %.17g vector %.17g %.17g %.17g" % (np.linalg.norm(g), *(g / np.linalg.norm(g)))
     f, drho = run_case(lammps_instance, parts, "monaghan", with_fix, "on", summation,
-                       extra="ddiff 0.1 ddiff_form fourtakas\n" + fixline)
+                       extra="ddiff 0.1 %s\n" % form + fixline)
     dr_h = reference(parts, delta=0.1, gravity=g)[1]
     dr_m = reference(parts, delta=0.1)[1]
     assert np.max(np.abs(dr_h - dr_m)) > 1e-6 * np.max(np.abs(dr_m))    # gravity changes the rates

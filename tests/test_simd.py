@@ -92,7 +92,7 @@ def need(path):
         pytest.skip("this CPU has no %s path (its widest: %s): not run here" % (path, have[-1]))
 
 
-@pytest.mark.parametrize("ddiff", ["", "ddiff 0.1", "ddiff 0.1 ddiff_form fourtakas"])
+@pytest.mark.parametrize("ddiff", ["", "ddiff 0.1 ddiff_form molteni", "ddiff 0.1"])
 @pytest.mark.parametrize("np_", [1, 2])
 @pytest.mark.parametrize("path", PATHS[1:])
 def test_every_path_gives_the_same_bits(tmp_path, path, np_, ddiff):

@@ -86,8 +86,8 @@ void PairSPH3D::allocate()
 /* ----------------------------------------------------------------------
    pair_style sph3d h [viscosity monaghan|morris] [kvisc K|lattice] [eta E]
                       [summation fast|ordered] [background P] [avisc alpha]
-                      [ddiff delta] [ddiff_form molteni|fourtakas]
-                      [wall noslip|slip] [walltension no|yes] [wallpull yes|no] [cavitation P]
+                      [ddiff delta] [ddiff_form molteni|fourtakas] [scheme sph3d|paper]
+                      [wall noslip|slip] [walltension no|yes] [wallpull yes|no] [cavitation P|none]
                       [densitybound W H|none] [intrusion error|ignore]
                       [wallrho continuity|extrapolate] [simd auto|portable|avx2|avx512]
                       [transport P_b]
@@ -141,7 +141,7 @@ void PairSPH3D::settings(int narg, char **arg)
         error->warning(FLERR, "pair_style sph3d: ddiff {} is beyond the usual 0.05-0.2 (the validated decks use "
                        "0.1-0.2): the diffusion then damps the flow as well as the density noise", val);
     } else if (key == "ddiff_form") {
-      p.ddiff_form = 1 + choice(key, val, {"molteni", "fourtakas"});    // DD_MOLTENI, DD_FOURTAKAS
+      p.ddiff_form_set = 1 + choice(key, val, {"molteni", "fourtakas"});    // DD_MOLTENI, DD_FOURTAKAS
     } else if (key == "wall") {
       p.wall_slip = choice(key, val, {"noslip", "slip"});
     } else if (key == "intrusion") {
@@ -153,8 +153,26 @@ void PairSPH3D::settings(int narg, char **arg)
     } else if (key == "wallpull") {
       p.wall_nopull = choice(key, val, {"yes", "no"});
     } else if (key == "cavitation") {
-      p.cavitation = utils::numeric(FLERR, val, false, lmp);    // checked in init_style
-      p.has_cavitation = 1;
+      if (strcmp(val, "none") == 0) {
+        p.has_cavitation = 0;
+      } else {
+        p.cavitation = utils::numeric(FLERR, val, false, lmp);    // checked in init_style
+        p.has_cavitation = 1;
+      }
+    } else if (key == "scheme") {
+      // the paper's method exactly (keywords after it still apply); 'sph3d' is the defaults
+      if (choice(key, val, {"sph3d", "paper"}) == 1) {
+        p.viscosity = VISC_MONAGHAN;
+        p.kvisc = 16.0;    // the value the paper prints (its 2-D 4(d+2)); 20 is the 3-D one
+        p.kvisc_user = 1;
+        p.eta = 0.1;
+        p.avisc = p.ddiff = p.background = p.transport = 0.0;
+        p.wall_slip = 0;
+        p.wall_tension = 1;    // boundary densities by Eq. (13), free to fall below rho0
+        p.wall_nopull = 0;
+        p.wall_rho = 0;
+        p.has_cavitation = 0;
+      }
     } else if (key == "densitybound") {
       if (iarg + 3 > narg) error->all(FLERR, "pair_style sph3d: keyword 'densitybound' needs two values (W H)");
       p.dbound_warn = utils::numeric(FLERR, val, false, lmp);
@@ -287,7 +305,7 @@ std::vector<Field> setting_fields(Params &p)
   auto d = [](double &v) { return Field{&v, sizeof(double), MPI_DOUBLE}; };
   auto i = [](int &v) { return Field{&v, sizeof(int), MPI_INT}; };
   return {d(p.h),         d(p.kvisc),     d(p.eta),        i(p.kvisc_user),   i(p.viscosity),
-          i(p.ordered),   d(p.background), d(p.avisc),     d(p.ddiff),        i(p.ddiff_form),
+          i(p.ordered),   d(p.background), d(p.avisc),     d(p.ddiff),        i(p.ddiff_form_set),
           i(p.wall_slip), i(p.wall_tension), d(p.cavitation), i(p.has_cavitation),
           d(p.dbound_warn), d(p.dbound_hard), i(p.intrusion), i(p.wall_rho), i(p.wall_nopull), d(p.transport)};
 }

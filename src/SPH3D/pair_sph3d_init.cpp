@@ -170,8 +170,9 @@ void PairSPH3D::check_spacing()
 
 /* ----------------------------------------------------------------------
    the density floors of update_density: rho0 on boundary types (unless
-   walltension yes); on fluid types with cavitation P the density at which
-   Eq. (2) gives p = P. And the bounds of densitybound on fluid types.
+   walltension yes); on fluid types, unless cavitation none, the density at
+   which Eq. (2) gives p = P (cavitation P, or by default the vapour pressure
+   or half the EOS's limit, the higher). And the bounds of densitybound on fluid types.
 ------------------------------------------------------------------------- */
 
 void PairSPH3D::set_density_floors()
@@ -195,7 +196,9 @@ void PairSPH3D::set_density_floors()
     if (!is_fluid(i)) {
       if (!par.wall_tension) rho_floor[i] = par.rho0[i];
     } else if (par.has_cavitation) {
-      const double P = par.cavitation;
+      // the default: the vapour pressure, or half the EOS's limit p_b - B where that is higher
+      const double P = par.has_cavitation == 1 ? par.cavitation
+                                               : std::max(CAVITATION_VAPOUR, eos[i].pb - 0.5 * eos[i].B);
       const double s = 1.0 + (P - eos[i].pb) / eos[i].B;
       if (!(s > 0.0) || P > eos[i].pb)
         error->all(FLERR, "pair_style sph3d: cavitation pressure {} must lie in ({:.6g}, {:.6g}] for fluid "
@@ -265,7 +268,9 @@ void PairSPH3D::find_gravity()
   }
   if (count > 1 && comm->me == 0)
     error->warning(FLERR, "pair_style sph3d: {} fix gravity found; the hydrostatic terms use the first", count);
-  if (par.ddiff > 0.0 && par.ddiff_form == DD_FOURTAKAS && !gvec && comm->me == 0)
+  // not given: the hydrostatic form under gravity (a column at rest stays at rest), else the same Molteni form
+  par.ddiff_form = par.ddiff_form_set ? par.ddiff_form_set : (gvec ? DD_FOURTAKAS : DD_MOLTENI);
+  if (par.ddiff > 0.0 && par.ddiff_form_set == DD_FOURTAKAS && !gvec && comm->me == 0)
     error->warning(FLERR, "pair_style sph3d: ddiff_form fourtakas without a fix gravity is the Molteni form");
 }
 

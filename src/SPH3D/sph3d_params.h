@@ -14,6 +14,9 @@ namespace SPH3D {
 
 enum Kind { UNSET = 0, FLUID = 1, WALL = 2, FICTITIOUS = 3 };
 
+// water's vapour pressure (2.3 kPa) less the atmosphere's (101.3 kPa): the lowest gauge pressure water holds
+constexpr double CAVITATION_VAPOUR = -9.9e4;
+
 struct Params {
   // pair_style sph3d h [keyword value ...] (docs/pair_sph3d.md)
   double h = 0.0;                 // smoothing length
@@ -25,7 +28,10 @@ struct Params {
   double background = 0.0;        // background pressure added to the EOS (Eq. 2)
   double avisc = 0.0;             // artificial viscosity alpha (0: off)
   double ddiff = 0.0;             // density diffusion delta (0: off)
-  int ddiff_form = DD_MOLTENI;    // DD_MOLTENI or DD_FOURTAKAS
+  // ddiff_form as given: 0 (not given: the hydrostatic form with a fix gravity, else Molteni's), DD_MOLTENI
+  // or DD_FOURTAKAS; ddiff_form the form in use, resolved at init (find_gravity)
+  int ddiff_form_set = 0;
+  int ddiff_form = DD_MOLTENI;
   int wall_slip = 0;              // 1: no viscous term between fluid and boundary particles
   int wall_tension = 0;           // 1: boundary densities may fall below rho0
   // wallpull yes|no: the pressure term of a fluid-boundary pair as Eq. (8) has it (yes, the paper's),
@@ -34,8 +40,10 @@ struct Params {
   // wallrho continuity|extrapolate: boundary densities by Eq. (13) (the paper), or each step from
   // the pressure of the fluid around them carried to them hydrostatically (moving bodies)
   int wall_rho = 0;
-  double cavitation = 0.0;        // with has_cavitation: fluid held where Eq. (2) gives p >= cavitation
-  int has_cavitation = 0;
+  double cavitation = 0.0;        // with has_cavitation 1: fluid held where Eq. (2) gives p >= cavitation
+  // 0: cavitation none; 1: cavitation P; 2 (the default): P = max(CAVITATION_VAPOUR, p_b - B/2) per fluid
+  // type, the vapour pressure of water against the atmosphere or half the EOS's limit, what the decks use
+  int has_cavitation = 2;
   // densitybound W H: |rho/rho0 - 1| of a fluid particle beyond W warns once, beyond H
   // stops the run (H <= 0: no hard bound). c0 = 10 U_max: steady flow ~ M^2 = 1 %, a
   // splash's water hammer up to U/c0 = 10 % (docs/stability)
