@@ -1,0 +1,407 @@
+"""The tables of the docs, one renderer per table: each takes the records
+(sph3d.report.Records: the runs of record named in docs/results.json) and
+returns Markdown. sph3d.report puts them between the markers of the pages."""
+
+import math
+
+# ---------------------------------------------------------------- formatting
+
+def f(x, p="%.3f"):
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else p % x
+
+
+def pct(x, p="%+.1f"):
+    return "-" if x is None else (p % (100.0 * x)) + " %"
+
+
+def table(head, rows):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def where(m):
+    """'date, cpu' of a result's machine record."""
+    return "%s, %s" % (m.get("date", "?"), m.get("cpu", "?"))
+
+
+def machines(d):
+    """The machine records of a result, or of the rows it holds."""
+    if isinstance(d, dict) and "machine" in d:
+        return [d["machine"]]
+    rows = d.values() if isinstance(d, dict) else d
+    return [m for r in rows if isinstance(r, dict) for m in machines(r.get("summary", r))]
+
+
+def source(rec, *keys):
+    ms = sorted({where(m) for k in keys for m in machines(rec[k])})
+    return "\n\n*From %s%s.*" % (", ".join("`docs/%s`" % rec.name(k) for k in keys),
+                                 " (measured %s)" % "; ".join(ms) if ms else "")
+
+
+def cpu_of(d):
+    m = d.get("machine", {})
+    return "%s, %s" % (m.get("date", d.get("date", "?")), m.get("cpu", "?") if isinstance(m, dict) else m)
+
+
+# ---------------------------------------------------------------- validation
+
+def steady_orders(steady, limit=1e-3):
+    """Convergence orders of L2 between consecutive resolutions that are both steady."""
+    out = []
+    for a, b in zip(steady, steady[1:]):
+        if a["steady_change"] < limit and b["steady_change"] < limit:
+            out.append((a["N"], b["N"], math.log(a["l2"] / b["l2"]) / math.log(b["N"] / a["N"])))
+    return out
+
+
+def t_poiseuille_default(rec):
+    m, g, lat = (rec[k]["steady"][n][0:] for k, n in (("poiseuille_monaghan", "monaghan"),
+                                                       ("poiseuille_morris", "morris"),
+                                                       ("poiseuille_lattice", "lattice")))
+    rows = []
+    for a, b, c in zip(m, g, lat):
+        rows.append(["%d" % a["N"], "{:,}".format(a["particles"]), "{:,}".format(a["steps"]),
+                     "%.0f / %.0f / %.0f" % (a["wall_s"], b["wall_s"], c["wall_s"]),
+                     "%s / %s / %s" % (pct(a["l2"], "%.2f"), pct(b["l2"], "%.2f"), pct(c["l2"], "%.2f")),
+                     "%s / %s / %s" % (pct(a["force_error"]), pct(b["force_error"]), pct(c["force_error"])),
+                     "%.1e / %.1e / %.1e" % (a["steady_change"], b["steady_change"], c["steady_change"])])
+    txt = table(["H/δr", "particles", "steps", "run time (s)", "L2 / u_max", "force − 12νU_b/H²",
+                 "steady change (u_max)"], rows)
+    orders = []
+    for label, s in (("K = 20", m), ("morris", g), ("kvisc lattice", lat)):
+        o = steady_orders(s)
+        orders.append("%s: %s" % (label, ", ".join("%d→%d %.2f" % x for x in o) if o else "no steady pair"))
+    txt += ("\n\nEach cell: the paper's form with K = 20 / `viscosity morris` / `kvisc lattice`. Order of L2 "
+            "between resolutions both steady (change below 1e-3 u_max): " + "; ".join(orders) + ".")
+    return txt + source(rec, "poiseuille_monaghan", "poiseuille_morris", "poiseuille_lattice")
+
+
+def t_poiseuille_quick(rec):
+    q = rec["poiseuille_quick"]
+    rows = []
+    for form in ("monaghan", "morris"):
+        s = q["summary"][form]
+        rows.append([form, " / ".join(pct(x, "%.2f") for x in s["l2"]), f(s["observed_order_l2"], "%.2f"),
+                     " / ".join(pct(x) for x in s["force_error"]),
+                     pct(max(s["transient_l2"]), "%.2f")])
+    return table(["form", "L2 at H/δr = %s" % " / ".join(str(n) for n in q["resolutions"]), "order",
+                  "force error", "start-up L2, largest"], rows) + source(rec, "poiseuille_quick")
+
+
+def t_parallel(rec):
+    p = rec["parallel"]
+    rows = [["serial, fast", "reference", "", "", "", f(p["serial_loop_s"], "%.1f"), "1"]]
+    for k, r in p["runs"].items():
+        rows.append(["%s, %d ranks, balance %s" % (r["mode"], r["ranks"], r["balance"]),
+                     f(r["probes"]["velocity"], "%.1e"), f(r["probes"]["density"], "%.1e"),
+                     f(r["probes"]["neighbours"], "%.1e"), f(r["field"]["position"], "%.1e"),
+                     f(r["loop_s"], "%.1f"), f(r["speedup"], "%.2f")])
+    return table(["run", "probe velocity", "probe density", "probe neighbours", "positions", "loop (s)",
+                  "speed-up (over 1 rank of its mode)"], rows) + source(rec, "parallel")
+
+
+def t_tank(rec):
+    t = rec["tank"]
+    rows = []
+    for k, r in t["runs"].items():
+        lo, hi = r["floor_rel_0.1s_means"]
+        slo, shi = r["floor_rel_samples"]
+        rows.append([k, f(r["tend"], "%.0f s"), "%s … %s" % (pct(slo), pct(shi)), "%s … %s" % (pct(lo), pct(hi)),
+                     pct(r["floor_rel_end"]), f(r["speed_max"], "%.3f m/s"), f(r["wall_s"], "%.0f s")])
+    return table(["run", "time", "floor, 0.01-s samples", "floor, 0.1-s means", "floor at the end",
+                  "largest speed", "run time"], rows) + source(rec, "tank")
+
+
+def hill_rows(rec):
+    suffix = rec.index["hill_rows_suffix"]
+    rows = [(r["dr"], r) for n, r in rec["hill_scan"].items() if n.endswith(suffix) and "failed" not in r]
+    return [r for _, r in sorted(rows, key=lambda t: -t[0])]
+
+
+def hill_record(rec):
+    want = rec.index["hill_record_dr_mm"]
+    return next(r for r in hill_rows(rec) if abs(r["dr"] * 1e3 - want) < 1e-9)
+
+
+def t_hill_convergence(rec):
+    rows = []
+    rows_ = hill_rows(rec)
+    for r in rows_:
+        rf = r["reference"]
+        rows.append(["%.2f mm" % (r["dr"] * 1e3), "{:,}".format(r["particles"]), "%.0f" % r["wall_s"],
+                     "%.4f / %.4f" % (r["station_rms_mean_over_Ub"], r["station_rms_max_over_Ub"]),
+                     "%d of 10" % sum(s["rms_over_Ub"] <= 0.03 for s in r["stations"]),
+                     "%s / %s" % (f(r["separation_xH"], "%.2f"), f(r["reattachment_xH"], "%.2f")),
+                     "%+.2f / %+.2f" % (rf["separation_extrapolated_xH"] - rf["separation_xH"],
+                                        rf["reattachment_extrapolated_xH"] - rf["reattachment_xH"]),
+                     "%.4f / %.4f" % (r["steady_change"], r["steady_noise_floor"]),
+                     "%.1e" % r["bulk_error"], "%.3f" % r["drag_over_reference"]])
+    rf = rows_[0]["reference"]
+    return table(["δr", "particles", "run time (s, %d ranks)" % rows_[0]["ranks"], "stations RMS mean / max (U_b)",
+                  "stations within 0.03 U_b", "separation / reattachment at the wall (x/H; ref. %.2f / %.2f)"
+                  % (rf["separation_xH"], rf["reattachment_xH"]),
+                  "estimator's bias on the reference (x/H)", "steady change / noise floor (U_b)", "bulk error",
+                  "drag / ref."], rows) + source(rec, "hill_scan")
+
+
+def t_hill_stations(rec):
+    r = hill_record(rec)
+    rows = [["%g" % s["xH"], "%.4f" % s["rms_over_Ub"], "%.4f" % s["max_over_Ub"], "%.4f" % s["span_spread_over_Ub"]]
+            for s in r["stations"]]
+    return table(["x/H", "RMS (U_b)", "largest (U_b)", "spread across the span (U_b)"], rows) + \
+        "\n\n*δr = %.2f mm, from `docs/%s`.*" % (r["dr"] * 1e3, rec.name("hill_scan"))
+
+
+DB_COLS = (("dambreak", "4 cm, 2 ranks"), ("dambreak_paper_1rank", "1.83 cm, 1 rank"),
+           ("dambreak_paper_2rank", "1.83 cm, 2 ranks"))
+
+
+def dambreak_rows(runs):
+    """Rows of the dam-break figures for a list of summaries."""
+    g = lambda key, p="%.3f": [f(r[key[0]].get(key[1]), p) for r in runs]   # noqa: E731
+    rows = [["particles (fluid)"] + ["{:,} ({:,})".format(r["particles"], r["fluid_particles"]) for r in runs],
+            ["steps, run time"] + ["{:,}, {:,.0f} s".format(r["steps"], r["wall_s"]) for r in runs]]
+    for h in ("H2", "H4"):
+        rows += [[h + " RMS 0–2.5 s (m)"] + g((h, "rms_0_2.5")), [h + " RMS 2.5–6 s (m)"] + g((h, "rms_2.5_6")),
+                 [h + " return-wave lag (s)"] + g((h, "lag_2.5_6"), "%+.3f")]
+    rows.append(["H2 front arrival − measured (s)"] + g(("H2", "arrival_error"), "%+.3f"))
+    for p in ("P1", "P2"):
+        rows += [[p + " 5-ms peak / measured"] + [f(r[p]["peak_5ms"] / r[p]["measured"]["peak_5ms"], "%.2f")
+                                                  for r in runs],
+                 [p + " mean 1–2.5 s − measured"] + [pct(r[p].get("mean_1_2.5_error")) for r in runs]]
+    rows += [["largest compression ρ/ρ₀ − 1"] + [pct(r["checks"].get("rho_dev_max")) for r in runs],
+             ["fluid lost / behind walls"] + ["%d / %d" % (r["checks"]["fluid_count_max"] - r["checks"]["fluid_count_min"],
+                                                   r["checks"]["inside_walls_max"]) for r in runs]]
+    return rows
+
+
+def t_dambreak_record(rec):
+    runs = [rec[k] for k, _ in DB_COLS]
+    head = ["figure"] + ["%s (%s)" % (lab, rec[k]["machine"]["date"]) for k, lab in DB_COLS]
+    return table(head, dambreak_rows(runs)) + source(rec, *(k for k, _ in DB_COLS))
+
+
+def t_dambreak_convergence(rec):
+    c = rec["dambreak_convergence"]
+    keys = sorted(c, key=lambda k: -float(k))
+    runs = [c[k]["summary"] for k in keys]
+    head = ["figure"] + ["δr = %g cm" % (100 * float(k)) for k in keys]
+    return table(head, dambreak_rows(runs)) + source(rec, "dambreak_convergence")
+
+
+def t_dambreak_scan(rec):
+    s = rec["dambreak_scan"]
+    rows = []
+    for k, r in s.items():
+        if "failed" in r:
+            rows.append([k, "stopped: " + r["failed"][-80:].replace("|", "/")] + [""] * 8)
+            continue
+        x = r["figures"]
+        rows.append([k, f(x["H2 rms 0-2.5"]), f(x["H2 rms 2.5-6"]), f(x["H2 lag"], "%+.3f"), f(x["H4 rms 2.5-6"]),
+                     f(x["H4 lag"], "%+.3f"), f(x["P1 5ms peak error"] + 1, "%.2f"), pct(x["P1 mean 1-2.5 error"]),
+                     "%d / %d / %d" % (x["lost"], x["behind walls"], x["hanging"]), f(x["wall_s"], "%.0f")])
+    return table(["option (alone, δr = 4 cm)", "H2 RMS 0–2.5", "H2 RMS 2.5–6", "H2 lag (s)", "H4 RMS 2.5–6",
+                  "H4 lag (s)", "P1 5-ms peak / measured", "P1 mean 1–2.5 s", "lost / behind / hanging",
+                  "run time (s)"], rows) + source(rec, "dambreak_scan")
+
+
+def t_floating(rec):
+    rows = []
+    for k, r in rec["floating"]["runs"].items():
+        rows.append([k, "%g" % r["variables"]["dr"], "%g" % r.get("variables", {}).get("rhob", 500.0),
+                     pct(r.get("draft_error_over_H")), f(r.get("fit", {}).get("period_s"), "%.3f s"),
+                     f(r.get("period_over_hydrostatic"), "%.2f"),
+                     f(max(abs(x) for x in r["rest_bottom_m"]) / r["variables"]["dr"], "%.3f") if "rest_bottom_m" in r else "-",
+                     r["fluid_inside_max"], f(r["wall_s"], "%.0f s")])
+    return table(["run", "δr (m)", "body density (kg/m³)", "draft − Archimedes (of the height)", "heave period",
+                  "period / hydrostatic estimate", "rest on the floor (δr)", "fluid inside", "run time"], rows) + \
+        source(rec, "floating")
+
+
+def t_sloshing(rec):
+    rows = []
+    for k, r in rec["sloshing"]["runs"].items():
+        rows.append([k, "%.4g" % r["variables"]["dr"], "%g" % r["A"], pct(r["rms_forced_over_peak"], "%.1f"),
+                     f(r["peak_ratio_forced"], "%.2f"), f(r["free_period_over_linear"], "%.3f"), r["fluid_lost"],
+                     f(r["wall_s"], "%.0f s")])
+    return table(["run", "δr (m)", "stroke A (m)", "forced: RMS − linear theory (of its peak)",
+                  "forced peak / linear", "free period / 2π/ω₁", "lost", "run time"], rows) + source(rec, "sloshing")
+
+
+def t_wavemaker(rec):
+    rows = []
+    for k, r in rec["wavemaker"]["runs"].items():
+        for gname, g in r["gauges"].items():
+            rows.append([k, "%.4g" % r["variables"]["dr"], "%g" % r["period_s"], "%g" % g["x_m"],
+                         f(r["H_over_S_biesel"], "%.3f"), f(g["H_over_S"], "%.3f"), pct(g["error"]),
+                         "%g" % g["periods"], r["behind_piston_max"], f(r["wall_s"], "%.0f s")])
+    return table(["run", "δr (m)", "T (s)", "gauge x (m)", "Biesel H/S", "SPH3D H/S", "error", "periods",
+                  "behind the piston", "run time"], rows) + source(rec, "wavemaker")
+
+
+def t_stability(rec):
+    s = rec["stability"]
+    by = {}
+    for c in s["cells"]:
+        by.setdefault(c["case"], []).append(c)
+    rows = []
+    for case, cells in by.items():
+        d = next(c for c in cells if c["label"] == "default")
+        failed = [c["label"] for c in cells if not c.get("finished")]
+        cfl = sorted((float(c["label"].split("=")[1]), bool(c.get("finished"))) for c in cells
+                     if c["label"].startswith("cfl="))
+        below = [v for k, (v, ok) in enumerate(cfl) if all(o for _, o in cfl[:k + 1])]
+        rows.append([case, len(cells), "yes" if d.get("finished") else "**no**", pct(d.get("max_drho")),
+                     f(max(below), "%.1f") if below else "-", ", ".join(failed) or "none"])
+    return table(["case", "cells", "defaults finish", "defaults: largest ρ/ρ₀ − 1",
+                  "largest CFL with every smaller one finished",
+                  "cells that did not finish"], rows) + source(rec, "stability")
+
+
+# ---------------------------------------------------------------- benchmarks
+
+def host(d):
+    m = d["machine"]
+    return "%s, %s, commit %s" % (m["date"], m["cpu"], d.get("commit", "?"))
+
+
+def t_bench_peer(rec):
+    rows = []
+    for k in ("bench_peer", "bench_peer_xeon"):
+        p = rec[k]
+        rows.append([host(p), f(p["sph3d_step_ms"], "%.1f ms"), f(p["peer_step_ms"], "%.1f ms"),
+                     f(p["ratio_mean"], "%.2f×") + " (rounds %s)" % ", ".join("%.2f" % x for x in p["ratio_per_round"]),
+                     f(p["ratio_per_physical_second"], "%.2f×"), p["sph3d_own_dt"].get("simd_path", "?")])
+    return table(["measured", "SPH3D per step", "peer per step", "peer / SPH3D, same δt", "per physical second",
+                  "SPH3D vector path"], rows) + \
+        "\n\n*The peer: LAMMPS's SPH package, `pair_style sph/taitwater/morris` (no artificial viscosity), at its " \
+        "stable 0.2 h/c₀; from `docs/%s`, `docs/%s`.*" % (rec.name("bench_peer"), rec.name("bench_peer_xeon"))
+
+
+def t_bench_throughput(rec):
+    rows = []
+    for k in ("bench_throughput", "bench_throughput_xeon"):
+        t = rec[k]
+        for size, r in t["runs"].items():
+            w1, w2 = r["windows"]["1 rank"], r["windows"]["2 ranks rcb"]
+            rows.append([host(t), "%s (δr %.4g m, %s particles)" % (size, r["dr"], "{:,}".format(r["particles"])),
+                         f(w1["step_ms"], "%.1f ms"), f(w2["step_ms"], "%.1f ms"),
+                         f(w1["step_ms"] / w2["step_ms"], "%.2f×"), "%.3g" % w1["pips_per_core"],
+                         w1.get("simd_path", "?")])
+    return table(["measured", "window", "1 rank", "2 ranks (weighted rcb)", "2 over 1",
+                  "interactions per s and core, 1 rank", "path"], rows) + \
+        "\n\n*From `docs/%s`, `docs/%s`.*" % (rec.name("bench_throughput"), rec.name("bench_throughput_xeon"))
+
+
+def t_bench_memory(rec):
+    rows = []
+    for k in ("bench_memory", "bench_memory_xeon"):
+        m = rec[k]
+        for code in ("sph3d", "peer"):
+            c = m["codes"][code]
+            rows.append([host(m), code, "%.0f B" % (1024 * c["paper"]["kib_per_particle"]),
+                         "%.0f B" % c["marginal_bytes_per_particle"],
+                         "%.0f B" % m["run"]["bytes_per_particle"] if code == "sph3d" else "-"])
+    return table(["measured", "code", "peak / particle, paper's δr, 5 steps", "marginal / particle",
+                  "peak / particle over 1 s of the run"], rows) + \
+        "\n\n*From `docs/%s`, `docs/%s`.*" % (rec.name("bench_memory"), rec.name("bench_memory_xeon"))
+
+
+def t_bench_scaling(rec):
+    s = rec["bench_scaling"]
+    base = s["runs"][0]["loop_s"]
+    rows = [[r["ranks"], r["options"]["balance"], r["options"].get("bweight", "-"), f(r["loop_s"], "%.2f s"),
+             f(base / r["loop_s"], "%.2f×")] for r in s["runs"]]
+    return table(["ranks", "balance", "boundary weight", "60 steps", "over 1 rank"], rows) + \
+        "\n\n*Paper's δr (263,860 particles) on %s; 4 ranks oversubscribe the 2 cores; from `docs/%s`.*" % (
+            host(s), rec.name("bench_scaling"))
+
+
+def t_bench_papercase(rec):
+    p = rec["bench_papercase"]
+    return table(["measured", "ranks", "steps", "wall", "ms per step", "H2 / H4 RMS 0–2.5 s (m)", "largest compression"],
+                 [[host(p), p["ranks"], "{:,}".format(p["steps"]), "%.1f min" % p["wall_minutes"],
+                   "%.1f" % p["ms_per_step"], "%.3f / %.3f" % (p["H2"]["rms_0_2.5"], p["H4"]["rms_0_2.5"]),
+                   pct(p["checks"]["rho_dev_max"])]]) + \
+        "\n\n*From `docs/%s`; `make test` ran beside it for part of the run, so its wall time is an upper " \
+        "bound.*" % rec.name("bench_papercase")
+
+
+def t_bench_error(rec):
+    rows = []
+    for k, what in (("bench_error_dambreak", "dam break, mean H2/H4 RMS 0–6 s (m)"),
+                    ("bench_error_poiseuille", "channel, L2 / u_max")):
+        e = rec[k]
+        for code, pts in e["series"].items():
+            key = "dr" if "dr" in pts[0] else "N"
+            rows.append([what, code, "; ".join("%s %g: %.3g in %.0f s" % (key, p[key], p["rms" if "rms" in p else "l2"],
+                                                                           p["loop_s"]) for p in pts),
+                         where(e["machine"])])
+    return table(["case", "code", "error in run time", "measured"], rows) + \
+        "\n\n*The peer ran `sph/taitwater/morris` only (no artificial viscosity), which loses fluid through the " \
+        "dam break's walls; from `docs/%s`, `docs/%s`.*" % (rec.name("bench_error_dambreak"),
+                                                         rec.name("bench_error_poiseuille"))
+
+
+def t_bench_history(rec):
+    h = rec["bench_history"]
+    by = {}
+    for r in h:
+        by.setdefault(r["commit"], []).append(r["loop_s"])
+    first = min(next(iter(by.values())))
+    rows = [[c, " / ".join("%.2f" % x for x in v), f(min(v), "%.2f"), f(first / min(v), "%.2f×")] for c, v in by.items()]
+    return table(["commit", "window (s), rounds", "fastest", "over the first"], rows) + \
+        "\n\n*Interleaved rounds of `make bench-history`; from `docs/%s`.*" % rec.name("bench_history")
+
+
+def t_readme_validation(rec):
+    p, g = rec["poiseuille_monaghan"]["steady"]["monaghan"][-1], rec["poiseuille_morris"]["steady"]["morris"][-1]
+    t = rec["tank"]["runs"]["default"]
+    hr = hill_record(rec)
+    db, d2 = rec["dambreak"], rec["dambreak_paper_2rank"]
+    fl = rec["floating"]["runs"]
+    sl = rec["sloshing"]["runs"]
+    wm = rec["wavemaker"]["runs"]["T1.0"]["gauges"]["xg1"]
+    par = rec["parallel"]
+    rows = [
+        ["channel, Re = 200 (§6)", "H/δr = %d" % p["N"], "steady L2 / u_max: %s (K = 20), %s (morris)"
+         % (pct(p["l2"], "%.2f"), pct(g["l2"], "%.2f")), "≤ 1 %", where(rec["poiseuille_monaghan"]["machine"])],
+        ["serial vs parallel (§5.4)", "δr = 1 cm", "ordered: largest difference of 2 and 4 ranks from 1: %g; "
+         "2 ranks %.2f× (fast, rcb)" % (par["ordered_largest_difference"], par["speedup_np2_balance"]),
+         "0 (bit for bit)", where(par["machine"])],
+        ["tank at rest, 10 s", "δr = 2 cm", "floor 0.1-s means %s … %s of ρ₀gd" % tuple(pct(x) for x in t["floor_rel_0.1s_means"]),
+         "within 2 %", where(rec["tank"]["machine"])],
+        ["periodic hill, Re = 50 (§7)", "δr = %g mm" % (hr["dr"] * 1e3),
+         "stations %.4f U_b mean, %.4f largest; separation %.2f H, reattachment %.2f H (ref. %.2f / %.2f)"
+         % (hr["station_rms_mean_over_Ub"], hr["station_rms_max_over_Ub"], hr["separation_xH"], hr["reattachment_xH"],
+            hr["reference"]["separation_xH"], hr["reference"]["reattachment_xH"]),
+         "each station ≤ 0.03 U_b; ±0.1 H / ±0.3 H", where(hr["machine"])],
+        ["MARIN dam break (§8)", "δr = 4 cm", "H2/H4 RMS 2.5–6 s %.3f / %.3f m, return wave %+.2f / %+.2f s"
+         % (db["H2"]["rms_2.5_6"], db["H4"]["rms_2.5_6"], db["H2"]["lag_2.5_6"], db["H4"]["lag_2.5_6"]), "—",
+         where(db["machine"])],
+        ["MARIN dam break (§8)", "δr = 1.83 cm, 2 ranks", "H2/H4 RMS 0–2.5 s %.3f / %.3f m; P1 5-ms peak %.1f× measured; "
+         "largest compression %s" % (d2["H2"]["rms_0_2.5"], d2["H4"]["rms_0_2.5"],
+                                     d2["P1"]["peak_5ms"] / d2["P1"]["measured"]["peak_5ms"], pct(d2["checks"]["rho_dev_max"])),
+         "—", where(d2["machine"])],
+        ["floating box, ρ = ρ₀/2", "δr = 1.875 cm", "draft %s of its height from Archimedes'"
+         % pct(fl["dr0.01875"]["draft_error_over_H"]), "within 2 %", where(rec["floating"]["machine"])],
+        ["sloshing at 0.9 ω₁", "δr = 1 cm", "RMS %s of the peak from linear theory; free period %.3f × linear"
+         % (pct(sl["small_dr0.01"]["rms_forced_over_peak"], "%.1f"), sl["small_dr0.01"]["free_period_over_linear"]),
+         "15 %; 3 %", where(rec["sloshing"]["machine"])],
+        ["piston wave maker, T = 1 s", "δr = 1.25 cm", "H/S at 1 m %s from Biesel" % pct(wm["error"]), "—",
+         where(rec["wavemaker"]["machine"])],
+    ]
+    return table(["case", "size", "figure of record", "target", "measured"], rows) + \
+        "\n\n*Rendered from the runs of record named in `docs/results.json`.*"
+
+
+TABLES = {
+    "poiseuille-default": t_poiseuille_default, "poiseuille-quick": t_poiseuille_quick,
+    "parallel": t_parallel, "tank": t_tank, "hill-convergence": t_hill_convergence, "hill-stations": t_hill_stations,
+    "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
+    "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
+    "stability": t_stability, "bench-peer": t_bench_peer, "bench-throughput": t_bench_throughput,
+    "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
+    "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
+}
