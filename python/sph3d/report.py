@@ -131,4 +131,8 @@ def main(argv=None):
     ap.add_argument("--check", action="store_true", help="change nothing; exit 1 if a table differs from its records")
     ap.add_argument("--root", default=str(Path(__file__).resolve().parents[2]))
     a = ap.parse_args(argv)
+    if not (Path(a.root) / "docs" / "results.json").is_file():
+        print("python3 -m sph3d report: no docs/results.json under %s (run it in a checkout of SPH3D, or give "
+              "--root)" % a.root, file=sys.stderr)
+        return 2
     return run(a.root, a.check)
