@@ -34,7 +34,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from viscous_operator import kernel, read_data  # noqa: E402  (it puts python/ on the path)
-from sph3d.vtk import read_frames  # noqa: E402
+from sph3d.dump import frames as read_frames  # noqa: E402
 
 
 def frames(path, last):

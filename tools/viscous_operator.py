@@ -33,7 +33,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from sph3d.analysis import kernel_dWdr, kernel_W  # noqa: E402
-from sph3d.cases.hill import read_frames  # noqa: E402
+from sph3d.cases.hill import id_sorted_frames  # noqa: E402
 
 
 def kernel(r, h):
@@ -136,7 +136,7 @@ def main():
     dump = rd / "hill.tail.dump"
     if not dump.exists():
         dump = rd / "hill.dump"
-    step, f = read_frames(dump)[a.frame]
+    step, f = id_sorted_frames(dump)[a.frame]
     ids = atoms[fl][:, 0]
     assert np.array_equal(np.sort(ids), f[:, 0]), "the dump's fluid ids differ from the data file's"
     idx, out = ratios(f[:, 1:4], vol, solid, box, h, a.K)

@@ -76,14 +76,8 @@ def read_dump_exact(path, frame=-1):
     6e-8). Checks of bit-for-bit agreement (the parallel check) need the values
     as LAMMPS printed them (%.17g), so they read the text with numpy; all other
     analyses use :func:`universe`."""
-    lines = open(path).read().splitlines()
-    heads = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
-    i0 = heads[frame]
-    n = int(lines[i0 - 5])
-    cols = lines[i0].split()[2:]
-    a = np.array([[float(x) for x in l.split()] for l in lines[i0 + 1:i0 + 1 + n]])
-    a = a[np.argsort(a[:, cols.index("id")])]
-    return {c: a[:, k] for k, c in enumerate(cols)}
+    from . import dump
+    return dump.columns(dump.frame(path, frame))
 
 
 def read_ave_time(path):

@@ -20,53 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
+from .dump import DumpError, frames    # noqa: F401  (DumpError: the CLI catches it from here)
+
 DENSITY_NAMES = ("c_rho", "rho", "density")
 
 
-class DumpError(ValueError):
-    """A dump that cannot be converted (said why)."""
-
-
 def read_frames(path):
-    """Yield the frames of a LAMMPS text dump: dict(step, time, box (3x2), columns, data (n x ncol))."""
-    path = Path(path)
-    if not path.is_file():
-        raise DumpError("sph3d vtk: no dump file %s" % path)
-    with open(path) as fh:
-        frame = {}
-        while True:
-            line = fh.readline()
-            if not line:
-                return
-            if not line.startswith("ITEM:"):
-                if line.strip():
-                    raise DumpError("sph3d vtk: %s is not a LAMMPS text dump (read '%s')" % (path, line.strip()[:60]))
-                continue
-            item = line[5:].strip()
-            if item == "TIME":
-                frame["time"] = float(fh.readline())
-            elif item == "TIMESTEP":
-                frame["step"] = int(fh.readline())
-            elif item == "NUMBER OF ATOMS":
-                frame["n"] = int(fh.readline())
-            elif item.startswith("BOX BOUNDS"):
-                if "xy" in item.split():
-                    raise DumpError("sph3d vtk: %s has a triclinic box (not supported)" % path)
-                frame["box"] = np.array([[float(v) for v in fh.readline().split()[:2]] for _ in range(3)])
-            elif item.startswith("ATOMS"):
-                cols = item.split()[1:]
-                n = frame.get("n")
-                if n is None or "step" not in frame:
-                    raise DumpError("sph3d vtk: %s: a frame without TIMESTEP or NUMBER OF ATOMS" % path)
-                rows = [fh.readline().split() for _ in range(n)]
-                if any(len(r) != len(cols) for r in rows):
-                    raise DumpError("sph3d vtk: %s: frame at step %d is cut short or malformed" % (path, frame["step"]))
-                data = np.array(rows, dtype=float).reshape(n, len(cols))
-                frame.update(columns=cols, data=data)
-                yield frame
-                frame = {}
-            else:
-                raise DumpError("sph3d vtk: %s: unknown dump item '%s'" % (path, item))
+    """Yield the frames of a LAMMPS text dump (sph3d.dump.frames; errors say 'sph3d vtk')."""
+    return frames(path, who="sph3d vtk")
 
 
 def positions(frame):

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import analysis, lammps_log, provenance
+from .. import dump as dumpfile
 from ..run import EXAMPLES, run_deck
 
 
@@ -104,17 +105,12 @@ def hanging_counts(dump, dr, wx0=1.992, Lx=3.22, Ly=1.0):
     """Fluid particles held on the tank's vertical walls (analysis.hanging_on_walls)
     in each frame of the fluid dump: [(time step, count)]."""
     out = []
-    lines = Path(dump).read_text().splitlines()
-    heads = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")]
-    for i0 in heads:
-        step = int(lines[i0 - 7])
-        n = int(lines[i0 - 5])
-        cols = lines[i0].split()[2:]
-        a = np.array([l.split() for l in lines[i0 + 1:i0 + 1 + n]], dtype=float)
-        pos = a[:, [cols.index("x"), cols.index("y"), cols.index("z")]]
-        walls = [(0, 0.0, 1), (0, Lx, -1), (1, 0.0, 1), (1, Ly, -1)]
+    walls = [(0, 0.0, 1), (0, Lx, -1), (1, 0.0, 1), (1, Ly, -1)]
+    for fr in dumpfile.frames(dump):
+        c = fr["columns"]
+        pos = fr["data"][:, [c.index("x"), c.index("y"), c.index("z")]]
         cnt, _ = analysis.hanging_on_walls(pos, dr, walls)
-        out.append((step, cnt))
+        out.append((fr["step"], cnt))
     return out
 
 

@@ -66,7 +66,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import geometry
+from .. import dump, geometry
 from ..run import EXAMPLES, run_deck
 
 H = geometry.HILL_H
@@ -86,17 +86,9 @@ SIZES = {
 }
 
 
-def read_frames(path):
-    """The dump's frames: list of (step, array id x y z vx vz sorted by id)."""
-    lines = Path(path).read_text().splitlines()
-    out = []
-    for i, l in enumerate(lines):
-        if l.startswith("ITEM: ATOMS"):
-            n = int(lines[i - 5])
-            step = int(lines[i - 7])
-            a = np.array([r.split() for r in lines[i + 1:i + 1 + n]], dtype=float)
-            out.append((step, a[np.argsort(a[:, 0])]))
-    return out
+def id_sorted_frames(path):
+    """The dump's frames as (step, rows sorted by id) in the dump's column order (id x y z vx vz ...)."""
+    return [(fr["step"], dump.sorted_by_id(fr)["data"]) for fr in dump.frames(path)]
 
 
 def reference():
@@ -405,7 +397,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
     wd = Path(wd)
     dr, span = float(variables["dr"]), float(variables["span"])
     taildt = float(variables.get("taildt", 0.0))
-    frames = read_frames(wd / "hill.dump")
+    frames = id_sorted_frames(wd / "hill.dump")
     flow = np.loadtxt(wd / "hill.flow", ndmin=2)       # time, held mean, force, crest bulk (instantaneous)
     t_end = flow[-1, 0]
     # the dump and the flow file are written at the same sample times (fix sph3d/sample, outdt)
@@ -414,7 +406,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
         # that dump also wrote the run's first step (LAMMPS writes step 0 of a dump's schedule): the
         # sample times are its last frames
         times = np.loadtxt(wd / "hill.tail", ndmin=2)[:, 0]
-        sampled = read_frames(wd / "hill.tail.dump")[-len(times):]
+        sampled = id_sorted_frames(wd / "hill.tail.dump")[-len(times):]
     else:
         times, sampled = flow[:len(frames), 0], frames
     last = [f for f, t in zip(sampled, times) if t >= 0.9 * t_end - 1e-9]
