@@ -26,6 +26,7 @@
 #include "modify.h"
 #include "pair_sph3d.h"
 #include "update.h"
+#include "sph3d_timestep.h"
 
 #include <cmath>
 #include <cstring>
@@ -205,7 +206,7 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
 void FixSPH3DEuler::broken(int i)
 {
   const double *const *x = atom->x, *const *v = atom->v;
-  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double t = SPH3D::current_time(lmp);
   const bool finite = std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + atom->rho[i]);
   error->one(FLERR,
              "fix sph3d/euler: fluid particle {} {} at step {}, t = {:.8g}: x = ({:.6g}, {:.6g}, {:.6g}), "

@@ -19,6 +19,7 @@
 #include "neighbor.h"
 #include "error.h"
 #include "update.h"
+#include "sph3d_timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -214,8 +215,7 @@ void PairSPH3D::extrapolate_boundary_density(int groupbit)
     if (fluid_type[t] || !(mask[b] & groupbit) || !(wsum[3 * b] > 0.0)) continue;
     const double p = (wsum[3 * b + 1] + wsum[3 * b + 2]) / wsum[3 * b];
     const EOSMonaghan &e = eos[t];
-    const double s = std::max((p - e.pb) / e.B + 1.0, 1.0e-6);    // Eq. (2) inverted
-    rho[b] = std::max(e.rho0 * std::pow(s, 1.0 / e.gamma), rho_floor[t]);
+    rho[b] = std::max(e.density(p, 1.0e-6), rho_floor[t]);    // Eq. (2) inverted
   }
   comm->forward_comm_pair(this);
 }
@@ -246,7 +246,7 @@ void PairSPH3D::density_extremes(int groupbit, double *ext) const
 void PairSPH3D::density_beyond_bound(int i)
 {
   const double *const *x = atom->x, *const *v = atom->v;
-  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double t = SPH3D::current_time(lmp);
   const double r0 = par.rho0[atom->type[i]];
   error->one(FLERR,
              "pair_style sph3d: fluid particle {} at step {}, t = {:.8g}: rho = {:.6g}, rho/rho0 - 1 = {:+.4g} "

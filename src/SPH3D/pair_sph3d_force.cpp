@@ -26,6 +26,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
+#include "sph3d_timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -172,7 +173,7 @@ PairList PairSPH3D::lists()
 void PairSPH3D::fluid_in_wall(int i, int j)
 {
   const double *const *x = atom->x, *const *v = atom->v;
-  const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double t = SPH3D::current_time(lmp);
   error->one(FLERR,
              "pair_style sph3d: fluid particle {} at step {}, t = {:.8g}, x = ({:.6g}, {:.6g}, {:.6g}), "
              "u = ({:.6g}, {:.6g}, {:.6g}) is inside a wall: {:.3g} spacings from fictitious particle {} at "

@@ -204,7 +204,7 @@ void PairSPH3D::set_density_floors()
         error->all(FLERR, "pair_style sph3d: cavitation pressure {} must lie in ({:.6g}, {:.6g}] for fluid "
                    "type {} (the pressures of Eq. 2 from rho -> 0 to rho0)", P, eos[i].pb - eos[i].B,
                    eos[i].pb, i);
-      rho_floor[i] = par.rho0[i] * std::pow(s, 1.0 / eos[i].gamma);
+      rho_floor[i] = eos[i].density(P);    // Eq. (2) inverted
       if (comm->me == 0)
         utils::logmesg(lmp, "pair sph3d: cavitation at p = {:.6g}: fluid type {} held at rho >= {:.6g}\n", P, i,
                        rho_floor[i]);

@@ -38,6 +38,14 @@ struct EOSMonaghan {
     return B * (sg - 1.0) + pb;
   }
 
+  // Eq. (2) inverted: the density at pressure p, with s = 1 + (p - p_b)/B held at >= smin (rho -> 0 as
+  // p -> p_b - B; the one place of the inverse: the density floors, wallrho extrapolate)
+  inline double density(double p, double smin = 0.0) const
+  {
+    const double s = std::fmax((p - pb) / B + 1.0, smin);
+    return rho0 * std::pow(s, 1.0 / gamma);
+  }
+
   // rho / c^2 with c^2 = dp/drho = c0^2 (rho/rho0)^(gamma-1): the density
   // change per unit of hydrostatic potential (drho = rho/c^2 g.dr)
   inline double rho_over_c2(double rho) const
