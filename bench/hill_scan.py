@@ -230,30 +230,13 @@ def plot(rows, path):
 CURRENT = ", walls on the surface, wallpull no, ddiff 0.2, clearance 0.5, tail 2 s"
 
 
-def convergence(rows, path_md, path_png):
-    """The rows of in.hill's defaults (names ending CURRENT): a table and a
-    figure of the stations' error and the bubble's against dr and run time."""
+def convergence(rows, path_png):
+    """The rows of in.hill's defaults (names ending CURRENT): a figure of the stations' error and the
+    bubble's against dr and run time (their table: docs/validation/hill.md, rendered by sph3d.report)."""
     cur = sorted(((r["dr"], name, r) for name, r in rows.items() if name.endswith(CURRENT) and "failed" not in r),
                  key=lambda t: -t[0])
     if not cur:
         return
-    md = ["| dr | particles | steps | run time (s, %d ranks) | stations RMS mean / max (U_b) | within 3 %% "
-          "| separation / reattachment at the wall (x/H; ref. %.2f / %.2f) | the estimator on the reference "
-          "| first layer (ref. there) | steady change / floor (U_b) | bulk error | drag / ref. |"
-          % (cur[0][2]["ranks"], cur[0][2]["reference"]["separation_xH"], cur[0][2]["reference"]["reattachment_xH"]),
-          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for dr, name, r in cur:
-        rf = r["reference"]
-        md.append("| %.2f mm | %d | %d | %.0f | %.4f / %.4f | %d of 10 | %s / %s | %s / %s | %s / %s (%s / %s) "
-                  "| %.4f / %.4f | %.1e | %.3f |" % (
-            dr * 1e3, r["particles"], r["steps"], r["wall_s"], r["station_rms_mean_over_Ub"],
-            r["station_rms_max_over_Ub"], sum(st["rms_over_Ub"] <= 0.03 for st in r["stations"]),
-            fmt(r["separation_xH"]), fmt(r["reattachment_xH"]), fmt(rf.get("separation_extrapolated_xH")),
-            fmt(rf.get("reattachment_extrapolated_xH")), fmt(r.get("separation_probe_xH")),
-            fmt(r.get("reattachment_probe_xH")), fmt(rf.get("separation_at_probe_height_xH")),
-            fmt(rf.get("reattachment_at_probe_height_xH")), r["steady_change"], r["steady_noise_floor"],
-            r["bulk_error"], r["drag_over_reference"]))
-    Path(path_md).write_text("\n".join(md) + "\n")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -326,7 +309,7 @@ def main():
         path.write_text(json.dumps(rows, indent=1))
         (out / "scan.md").write_text(table(rows))
         plot(rows, out / "scan.png")
-    convergence(rows, Path(a.workdir) / "convergence.md", out / "convergence.png")    # its table: docs/validation/hill.md
+    convergence(rows, out / "convergence.png")
     return 0
 
 

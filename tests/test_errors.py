@@ -2,6 +2,8 @@
 argument (checked in a subprocess: errors end the process in this build),
 never a crash, a NaN or a silent default."""
 
+import struct
+
 import pytest
 
 from conftest import PREAMBLE, run_lmp
@@ -255,6 +257,11 @@ def test_units_other_than_si_are_refused(tmp_path, units):
             "and applies no unit conversion (use units si)" % units) in p.stdout + p.stderr
 
 
+FLOWRATE = "fix 3 all sph3d/flowrate x 1"
+PAIR_TAG = struct.pack("<ii", 0x53504833, 2)           # the pair's restart data begin: tag, format 2
+FLOWRATE_TAG = struct.pack("<dd", 53504833.0, 2.0)     # fix sph3d/flowrate's
+
+
 def restart_file(tmp_path, extra=""):
     """A restart file of the base deck (with a fix of extra), written by this SPH3D."""
     deck = BASE.format(**dict(GOOD, boundary="p p p", extra=extra + "\nfix 1 all sph3d/euler")).replace(
@@ -269,46 +276,29 @@ def read_back(tmp_path, extra=""):
 
 
 def test_restart_reads_back(tmp_path):
-    restart_file(tmp_path, "fix 3 all sph3d/flowrate x 1")
-    p = read_back(tmp_path, "fix 3 all sph3d/flowrate x 1")
+    restart_file(tmp_path, FLOWRATE)
+    p = read_back(tmp_path, FLOWRATE)
     assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
 
 
-def test_restart_without_the_format_tag_is_refused(tmp_path):
-    """A restart whose pair data do not start with SPH3D's tag (written before the tag existed, when the first
-    value was h) is a clear error, not settings read out of place."""
-    import struct
-    path = restart_file(tmp_path)
+@pytest.mark.parametrize("extra,old,new,message", [
+    # the pair data without the tag, as an untagged file (before 2026-12-22) begins: with h
+    ("", PAIR_TAG, struct.pack("<d", 0.03), "pair_style sph3d: this restart file's pair data carry no SPH3D format tag"),
+    ("", PAIR_TAG, struct.pack("<ii", 0x53504833, 7),
+     "pair_style sph3d: this restart file's pair data are of format 7, this SPH3D reads format 2"),
+    (FLOWRATE, FLOWRATE_TAG, struct.pack("<dd", 0.0, 0.0),
+     "fix sph3d/flowrate: this restart file's state of fix 3 is not of format 2"),
+], ids=["untagged", "pair format 7", "flowrate untagged"])
+def test_restart_of_another_format_is_refused(tmp_path, extra, old, new, message):
+    """A restart whose data do not carry this SPH3D's tag and format is a clear error, not settings read out
+    of place (the file is a real one of this SPH3D with its tag edited)."""
+    path = restart_file(tmp_path, extra)
     data = path.read_bytes()
-    tag = struct.pack("<ii", 0x53504833, 2)
-    assert data.count(tag) == 1
-    path.write_bytes(data.replace(tag, struct.pack("<d", 0.03)))    # as an untagged file begins: with h
-    p = read_back(tmp_path)
+    assert data.count(old) == 1
+    path.write_bytes(data.replace(old, new))
+    p = read_back(tmp_path, extra)
     assert p.returncode != 0
-    assert "pair_style sph3d: this restart file's pair data carry no SPH3D format tag" in p.stdout + p.stderr
-
-
-def test_restart_of_another_format_is_refused(tmp_path):
-    import struct
-    path = restart_file(tmp_path)
-    data = path.read_bytes()
-    path.write_bytes(data.replace(struct.pack("<ii", 0x53504833, 2), struct.pack("<ii", 0x53504833, 7)))
-    p = read_back(tmp_path)
-    assert p.returncode != 0
-    assert "pair_style sph3d: this restart file's pair data are of format 7, this SPH3D reads format 2" in \
-        p.stdout + p.stderr
-
-
-def test_flowrate_restart_of_another_format_is_refused(tmp_path):
-    import struct
-    path = restart_file(tmp_path, "fix 3 all sph3d/flowrate x 1")
-    data = path.read_bytes()
-    tag = struct.pack("<dd", 53504833.0, 2.0)
-    assert data.count(tag) == 1
-    path.write_bytes(data.replace(tag, struct.pack("<dd", 0.0, 0.0)))
-    p = read_back(tmp_path, "fix 3 all sph3d/flowrate x 1")
-    assert p.returncode != 0
-    assert "fix sph3d/flowrate: this restart file's state of fix 3 is not of format 2" in p.stdout + p.stderr
+    assert message in p.stdout + p.stderr
 
 
 def test_good_deck_runs(tmp_path):

@@ -14,10 +14,6 @@ from .validate import CASES, write_json
 
 
 def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] == ["report"]:
-        from .report import main as report_main
-        return report_main(argv[1:])
     ap = argparse.ArgumentParser(prog="python3 -m sph3d")
     sub = ap.add_subparsers(dest="cmd", required=True)
     v = sub.add_parser("validate", help="run a validation case and compare with its reference")
@@ -42,9 +38,12 @@ def main(argv=None):
     sc.add_argument("scene")
     sc.add_argument("-o", "--output", required=True, help="the LAMMPS data file to write")
     sc.add_argument("--deck", default=None, help="the deck to write (default: in.scene beside the data file)")
-    sub.add_parser("report", help="render the tables of README.md and docs/ from docs/results.json (--check: "
-                                  "only compare)")
+    from . import report
+    report.add_arguments(sub.add_parser("report", help="render the tables of README.md and docs/ from "
+                                                     "docs/results.json (--check: only compare)"))
     a = ap.parse_args(argv)
+    if a.cmd == "report":
+        return report.main_args(a)
     if a.cmd == "scene":
         from .scene import main_scene
         return main_scene(a)

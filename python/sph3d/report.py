@@ -125,12 +125,13 @@ def run(root, check=False, out=sys.stdout):
     return 1 if (check and stale) else 0
 
 
-def main(argv=None):
-    import argparse
-    ap = argparse.ArgumentParser(prog="python3 -m sph3d report")
+def add_arguments(ap):
+    """The command's options (python3 -m sph3d report)."""
     ap.add_argument("--check", action="store_true", help="change nothing; exit 1 if a table differs from its records")
-    ap.add_argument("--root", default=str(Path(__file__).resolve().parents[2]))
-    a = ap.parse_args(argv)
+    ap.add_argument("--root", default=str(Path(__file__).resolve().parents[2]), help="the checkout (default: this one)")
+
+
+def main_args(a):
     if not (Path(a.root) / "docs" / "results.json").is_file():
         print("python3 -m sph3d report: no docs/results.json under %s (run it in a checkout of SPH3D, or give "
               "--root)" % a.root, file=sys.stderr)

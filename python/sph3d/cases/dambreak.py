@@ -9,8 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import analysis, lammps_log, provenance
-from .. import dump as dumpfile
+from .. import analysis, dump, lammps_log, provenance
 from ..run import EXAMPLES, run_deck
 
 
@@ -101,12 +100,12 @@ def height_figures(ts, hs, te=None, he=None):
     return out
 
 
-def hanging_counts(dump, dr, wx0=1.992, Lx=3.22, Ly=1.0):
+def hanging_counts(path, dr, wx0=1.992, Lx=3.22, Ly=1.0):
     """Fluid particles held on the tank's vertical walls (analysis.hanging_on_walls)
     in each frame of the fluid dump: [(time step, count)]."""
     out = []
     walls = [(0, 0.0, 1), (0, Lx, -1), (1, 0.0, 1), (1, Ly, -1)]
-    for fr in dumpfile.frames(dump):
+    for fr in dump.frames(path):
         c = fr["columns"]
         pos = fr["data"][:, [c.index("x"), c.index("y"), c.index("z")]]
         cnt, _ = analysis.hanging_on_walls(pos, dr, walls)
