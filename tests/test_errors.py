@@ -260,24 +260,28 @@ def test_units_other_than_si_are_refused(tmp_path, units):
 FLOWRATE = "fix 3 all sph3d/flowrate x 1"
 PAIR_TAG = struct.pack("<ii", 0x53504833, 2)           # the pair's restart data begin: tag, format 2
 FLOWRATE_TAG = struct.pack("<dd", 53504833.0, 2.0)     # fix sph3d/flowrate's
+VERLET_TAG = struct.pack("<dd", 53504833.0, 1.0)       # fix sph3d/verlet's
 
 
-def restart_file(tmp_path, extra=""):
+def restart_file(tmp_path, extra="", integ="euler"):
     """A restart file of the base deck (with a fix of extra), written by this SPH3D."""
-    deck = BASE.format(**dict(GOOD, boundary="p p p", extra=extra + "\nfix 1 all sph3d/euler")).replace(
+    deck = BASE.format(**dict(GOOD, boundary="p p p", extra=extra + "\nfix 1 all sph3d/" + integ)).replace(
         "run 0", "run 0\nwrite_restart r.bin")
     run_lmp(deck, tmp_path)
     return tmp_path / "r.bin"
 
 
-def read_back(tmp_path, extra=""):
-    deck = PREAMBLE + "read_restart r.bin\ncomm_modify vel yes\n%s\nfix 1 all sph3d/euler\nrun 0\n" % extra
+def read_back(tmp_path, extra="", integ="euler"):
+    deck = PREAMBLE + "read_restart r.bin\ncomm_modify vel yes\n%s\nfix 1 all sph3d/%s\nrun 0\n" % (extra, integ)
     return run_lmp(deck, tmp_path, check=False)
 
 
 def test_restart_reads_back(tmp_path):
     restart_file(tmp_path, FLOWRATE)
     p = read_back(tmp_path, FLOWRATE)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+    restart_file(tmp_path, integ="verlet")
+    p = read_back(tmp_path, integ="verlet")
     assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
 
 
@@ -288,15 +292,18 @@ def test_restart_reads_back(tmp_path):
      "pair_style sph3d: this restart file's pair data are of format 7, this SPH3D reads format 2"),
     (FLOWRATE, FLOWRATE_TAG, struct.pack("<dd", 0.0, 0.0),
      "fix sph3d/flowrate: this restart file's state of fix 3 is not of format 2"),
-], ids=["untagged", "pair format 7", "flowrate untagged"])
+    ("verlet", VERLET_TAG, struct.pack("<dd", 53504833.0, 9.0),
+     "fix sph3d/verlet: this restart file's state of fix 1 is not of format 1"),
+], ids=["untagged", "pair format 7", "flowrate untagged", "verlet format 9"])
 def test_restart_of_another_format_is_refused(tmp_path, extra, old, new, message):
     """A restart whose data do not carry this SPH3D's tag and format is a clear error, not settings read out
     of place (the file is a real one of this SPH3D with its tag edited)."""
-    path = restart_file(tmp_path, extra)
+    integ, extra = ("verlet", "") if extra == "verlet" else ("euler", extra)    # "verlet": fix 1 is sph3d/verlet
+    path = restart_file(tmp_path, extra, integ)
     data = path.read_bytes()
     assert data.count(old) == 1
     path.write_bytes(data.replace(old, new))
-    p = read_back(tmp_path, extra)
+    p = read_back(tmp_path, extra, integ)
     assert p.returncode != 0
     assert message in p.stdout + p.stderr
 
@@ -311,7 +318,7 @@ def test_good_deck_runs(tmp_path):
 # and the run goes on (GOOD: spacing (1e-3/1000)^(1/3) = 0.01 against h = 0.03)
 WARNINGS = [
     (dict(), "pair_style sph3d: h = 0.03 is 3 times the spacing (m/rho0)^(1/3) = 0.01 of fluid type 1"),
-    (dict(), "pair_style sph3d: no fix sph3d/euler: the densities are not integrated"),
+    (dict(), "pair_style sph3d: no fix sph3d/euler or sph3d/verlet: the densities are not integrated"),
     (dict(extra="group f type 1\nfix 1 f sph3d/euler"),
      "fix sph3d/euler: 1 wall or fictitious particles are not in group f: their densities stay fixed"),
     (dict(pair_style="pair_style sph3d 0.03 ddiff 0.5"),

@@ -4,6 +4,7 @@ by write_restart / read_restart equals the unsplit run bit for bit: rho, x and v
 are stored exactly and pair sph3d's settings come back from the file)."""
 
 import numpy as np
+import pytest
 
 from conftest import EXAMPLES, PREAMBLE, read_dump_last, run_lmp
 
@@ -75,20 +76,50 @@ run            {n}
 """
 
 
-def test_restart_continues_exactly(tmp_path):
+@pytest.mark.parametrize("integrator", ["euler", "verlet"])
+def test_restart_continues_exactly(tmp_path, integrator):
+    # two runs in one deck and a run split by a restart file agree bit for bit; fix sph3d/verlet
+    # keeps f^n and drho^n of its predicted step from one run to the next and in the restart file
+    # (setup recomputes them from u^n and rho^n: without them the second half would differ)
     for d in ("whole", "split"):
         (tmp_path / d).mkdir()
     dt = 0.4 * 1.2 * 0.02 / (10.0 * (2 * 9.81 * 0.2) ** 0.5)
-    whole = collapse(60) + "\n" + AFTER.replace("fix            grav fluid gravity 9.81 vector 0 0 -1\n", "") \
-        .replace("fix            step all sph3d/euler\n", "").replace("compute        rho all property/atom rho\n", "") \
+    fix = "fix            step all sph3d/%s\n" % integrator
+    first = collapse(60).replace("fix            step all sph3d/euler\n", fix)
+    after = AFTER.replace("fix            step all sph3d/euler\n", fix)
+    whole = first + "\n" + after.replace("fix            grav fluid gravity 9.81 vector 0 0 -1\n", "") \
+        .replace(fix, "").replace("compute        rho all property/atom rho\n", "") \
         .format(dt=dt, n=60)
     run_lmp(whole, tmp_path / "whole", vars_={"dr": 0.02})
-    run_lmp(collapse(60) + "\nwrite_restart half.restart\n", tmp_path / "split", vars_={"dr": 0.02})
+    run_lmp(first + "\nwrite_restart half.restart\n", tmp_path / "split", vars_={"dr": 0.02})
     second = PREAMBLE + "read_restart half.restart\ncomm_modify vel yes\ngroup fluid type 1\n" + \
-        "neighbor $(0.3*1.2*0.02) bin\nneigh_modify every 1 delay 0 check yes\n" + AFTER.format(dt=dt, n=60)
+        "neighbor $(0.3*1.2*0.02) bin\nneigh_modify every 1 delay 0 check yes\n" + after.format(dt=dt, n=60)
     run_lmp(second, tmp_path / "split")
     a = read_dump_last(tmp_path / "whole" / "final.dump")
     b = read_dump_last(tmp_path / "split" / "final.dump")
     assert np.max(np.abs(a["vx"])) > 0.01
     for c in ("x", "y", "z", "vx", "vy", "vz", "c_rho"):
         assert np.array_equal(a[c], b[c]), c
+
+
+def test_verlet_continues_its_step_across_runs(tmp_path):
+    # run 120 against run 60 + run 60: the second run's setup rebuilds the lists (another summation
+    # order: round-off, growing over the 60 steps) and recomputes f and drho from u^n and rho^n; fix
+    # sph3d/verlet's step must use the f^n and drho^n of its own predicted step instead. Keeping
+    # them, max |dx| is at round-off's scale (8e-17 m measured on 2026-12-22); recomputing them
+    # (the fix made to ignore what it kept) gave 1.9e-6 m: the (u* - u^n) terms, O(dt^2 |a|) a step.
+    # The bound, 1e-10 m, is 1e6 round-offs of a 0.2-m scene and 1e-4 of the error it guards against.
+    fix = "fix            step all sph3d/verlet\n"
+    dt = 0.4 * 1.2 * 0.02 / (10.0 * (2 * 9.81 * 0.2) ** 0.5)
+    base = collapse(60).replace("fix            step all sph3d/euler\n", fix)
+    tail = "\ncompute rho2 all property/atom rho\ndump fin all custom {n} final.dump id type x y z vx vy vz c_rho2\n" \
+           "dump_modify fin format float %.17g first no\n"
+    for d, runs in (("one", "run 120\n"), ("two", "run 60\nrun 60\n")):
+        (tmp_path / d).mkdir()
+        deck = base.replace("\nrun 60", "\n" + tail.format(n=120 if d == "one" else 60) + runs.rstrip("\n"))
+        run_lmp(deck, tmp_path / d, vars_={"dr": 0.02})
+    a = read_dump_last(tmp_path / "one" / "final.dump")
+    b = read_dump_last(tmp_path / "two" / "final.dump")
+    dx = max(np.max(np.abs(a[c] - b[c])) for c in ("x", "y", "z"))
+    assert np.max(np.abs(a["vx"])) > 0.01
+    assert dx < 1e-10, dx

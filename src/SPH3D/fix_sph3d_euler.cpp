@@ -30,6 +30,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -38,10 +39,11 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dt(0.0), pair(nullptr), ext{-HUGE_VAL, HUGE_VAL}, ext_all{0.0, 0.0}, ext_step(-1)
+    Fix(lmp, narg, arg), dt(0.0), pair(nullptr), ext{-HUGE_VAL, HUGE_VAL}, ext_all{0.0, 0.0}, ext_step(-1),
+    one_traversal(0)
 {
   if (narg != 3)
-    error->all(FLERR, "fix sph3d/euler takes no arguments after the group (fix ID group sph3d/euler), got {}",
+    error->all(FLERR, "fix {} takes no arguments after the group (fix ID group {}), got {}", style, style,
                narg - 3);
   // not LAMMPS's time_integrate flag: this fix moves fluid particles only, and boundary particles of its
   // group may be moved by fix move or fix rigid (moving walls) without LAMMPS warning of a double
@@ -65,10 +67,11 @@ int FixSPH3DEuler::setmask()
 
 void FixSPH3DEuler::init()
 {
-  pair = PairSPH3D::require(lmp, "fix sph3d/euler");
-  if (!atom->rho_flag) error->all(FLERR, "fix sph3d/euler requires atom_style sph3d");
+  const std::string me = std::string("fix ") + style;
+  pair = PairSPH3D::require(lmp, me.c_str());    // its init_style, run before this, required atom_style sph3d
   dt = update->dt;
-  pair->integrate_density_by_fix(id);    // Eq. (7) is evaluated here, before the forces; one such fix
+  // Eq. (7): evaluated here, before the forces (Euler), or by the pair with them (one traversal); one such fix
+  pair->integrate_density_by_fix(id, one_traversal);
 
   // boundary particles outside the group keep their density for ever (the
   // paper's walls evolve by Eq. 13): say so
@@ -77,8 +80,8 @@ void FixSPH3DEuler::init()
     if (!(atom->mask[i] & groupbit) && !pair->is_fluid(atom->type[i])) local++;
   MPI_Allreduce(&local, &outside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (outside > 0 && comm->me == 0)
-    error->warning(FLERR, "fix sph3d/euler: {} wall or fictitious particles are not in group {}: their densities "
-                   "stay fixed (Eq. 13 not integrated)", outside, group->names[igroup]);
+    error->warning(FLERR, "{}: {} wall or fictitious particles are not in group {}: their densities "
+                   "stay fixed (Eq. 13 not integrated)", me, outside, group->names[igroup]);
 
   // a rigid body made of fluid particles is no floating body: its particles would take the
   // body's motion while Eqs. (7)-(8) treat them as water (a floating body is wall + fictitious)
@@ -87,8 +90,8 @@ void FixSPH3DEuler::init()
     if (strncmp(f->style, "rigid", 5) != 0) continue;
     const bigint nfluid = pair->count_fluid(f->groupbit);
     if (nfluid > 0)
-      error->all(FLERR, "fix sph3d/euler: fix {} ({}) group {} holds {} fluid particles: a floating body is made "
-                 "of wall and fictitious particles only (docs/fix_sph3d_euler.md, Floating bodies)", f->id, f->style,
+      error->all(FLERR, "{}: fix {} ({}) group {} holds {} fluid particles: a floating body is made "
+                 "of wall and fictitious particles only (docs/fix_sph3d_euler.md, Floating bodies)", me, f->id, f->style,
                  group->names[f->igroup], nfluid);
   }
 
@@ -101,8 +104,8 @@ void FixSPH3DEuler::init()
       if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit) && pair->is_fluid(atom->type[i])) mine++;
     MPI_Allreduce(&mine, &both, 1, MPI_LMP_BIGINT, MPI_SUM, world);
     if (both > 0)
-      error->all(FLERR, "fix sph3d/euler: fix {} ({}) also integrates {} of its fluid particles: they would move "
-                 "twice a step (give each particle one integrator)", f->id, f->style, both);
+      error->all(FLERR, "{}: fix {} ({}) also integrates {} of its fluid particles: they would move "
+                 "twice a step (give each particle one integrator)", me, f->id, f->style, both);
   }
 }
 
@@ -161,12 +164,8 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
   const int *type = atom->type, *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dtl = dt;
-  // the box's fixed ('f') faces: a fluid particle past one is lost
   double lo[3], hi[3];
-  for (int d = 0; d < 3; d++) {
-    lo[d] = domain->boundary[d][0] == 1 ? domain->boxlo[d] : -HUGE_VAL;
-    hi[d] = domain->boundary[d][1] == 1 ? domain->boxhi[d] : HUGE_VAL;
-  }
+  box_faces(lo, hi);
   int bad = -1;
   // transport P_b (pair_sph3d_transport.cpp): r moves with u~ = u + du, du = dt F_b/m
   double **du = pair->transport_on() ? pair->transport_shift() : nullptr;
@@ -199,6 +198,18 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
+   the box's fixed ('f') faces: a fluid particle past one is lost
+------------------------------------------------------------------------- */
+
+void FixSPH3DEuler::box_faces(double *lo, double *hi) const
+{
+  for (int d = 0; d < 3; d++) {
+    lo[d] = domain->boundary[d][0] == 1 ? domain->boxlo[d] : -HUGE_VAL;
+    hi[d] = domain->boundary[d][1] == 1 ? domain->boxhi[d] : HUGE_VAL;
+  }
+}
+
+/* ----------------------------------------------------------------------
    a fluid particle with a non-finite state or past the box: stop the run
    and say which, where and when (rather than LAMMPS's "Lost atoms" later)
 ------------------------------------------------------------------------- */
@@ -209,10 +220,10 @@ void FixSPH3DEuler::broken(int i)
   const double t = SPH3D::current_time(lmp);
   const bool finite = std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + atom->rho[i]);
   error->one(FLERR,
-             "fix sph3d/euler: fluid particle {} {} at step {}, t = {:.8g}: x = ({:.6g}, {:.6g}, {:.6g}), "
+             "fix {}: fluid particle {} {} at step {}, t = {:.8g}: x = ({:.6g}, {:.6g}, {:.6g}), "
              "u = ({:.6g}, {:.6g}, {:.6g}), rho = {:.6g} (box {:.6g}..{:.6g} x {:.6g}..{:.6g} x {:.6g}..{:.6g}); "
              "a blow-up or a particle through a wall: see docs/fix_sph3d_euler.md",
-             atom->tag[i], finite ? "left the box" : "has a non-finite position, velocity or density",
+             style, atom->tag[i], finite ? "left the box" : "has a non-finite position, velocity or density",
              update->ntimestep, t, x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], atom->rho[i],
              domain->boxlo[0], domain->boxhi[0], domain->boxlo[1], domain->boxhi[1], domain->boxlo[2],
              domain->boxhi[2]);

@@ -25,6 +25,8 @@ class FixSPH3DEuler : public Fix {
   double ext[2];            // this rank's running largest, smallest rho/rho0 - 1 of the fluid (since the fix was defined)
   double ext_all[2];        // the ranks' extremes at ext_step
   bigint ext_step;
+  int one_traversal;     // 0: Eq. (7) in pre_force (this fix); 1: the pair's rates with its forces (sph3d/verlet)
+  void box_faces(double *lo, double *hi) const;    // the fixed faces' bounds (+-inf where not fixed)
   void broken(int i);    // error->one: ends the run
 };
 

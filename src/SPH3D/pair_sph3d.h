@@ -65,8 +65,10 @@ class PairSPH3D : public Pair {
   const SPH3D::Params &params() const { return par; }    // final after init_style
   int is_fluid(int itype) const { return par.kind[itype] == SPH3D::FLUID; }
   bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
-  // from a fix's init(): it calls the two below each step; a second fix is an error
-  void integrate_density_by_fix(const char *fix_id);
+  // from a fix's init(): it calls the two below each step (one_pass 0), or it integrates rho itself
+  // from the rates compute() leaves in atom->drho (one_pass 1: compute() makes one traversal of the
+  // pairs for Eq. 7 and Eq. 8, pair_sph3d_fused.cpp); a second fix is an error
+  void integrate_density_by_fix(const char *fix_id, int one_pass = 0);
   // the density diffusion's explicit limit, delta dt c0/h <= DDIFF_LIMIT, for a step dt (or a CFL
   // coefficient C = dt c0/h when dt < 0); an error naming who set the step
   void check_ddiff_step(double dt_or_cfl, const char *who);
@@ -78,6 +80,12 @@ class PairSPH3D : public Pair {
   // ext[0], ext[1]: the running largest and smallest rho/rho0 - 1 of the fluid
   // particles updated (this rank's; the caller keeps them between steps)
   void update_density(double dt, int groupbit, double *ext);
+  // the floors, the density bound and ext of update_density on the densities atom->rho now holds
+  // (the owned particles in groupbit); no communication
+  void limit_density(int groupbit, double *ext);
+  void forward_density();    // rho to the ghosts
+  int wallrho_extrapolate() const { return par.wall_rho; }
+  void extrapolate_boundary_density(int groupbit);    // wallrho extrapolate (after rho reached the ghosts)
   void density_extremes(int groupbit, double *ext) const;    // ext widened to the present densities
   // EOS pressure of owned and ghost particles, from the last force computation
   const double *particle_pressure() const { return press; }
@@ -107,7 +115,6 @@ class PairSPH3D : public Pair {
   int forward_stage = 0;       // what pack/unpack_forward_comm carry: 0 rho, 1 transport's du
   std::vector<int> bpairs;     // the own list's (boundary, fluid) pairs, and the build they are of
   bigint bpairs_built = -1;
-  void extrapolate_boundary_density(int groupbit);
   // transport P_b
   int tdu_index = -1;             // atom->darray index of du (fix property/atom, made by init_style)
   std::vector<double> tforce;     // 3 per particle (owned + ghost)
@@ -122,6 +129,7 @@ class PairSPH3D : public Pair {
   void fluid_in_wall(int i, int j);
   int any_viscosity;
   int fix_integrates;       // 1: a fix calls continuity() and update_density() (step 3)
+  int one_pass = 0;         // 1: the fix integrates rho from compute()'s rates (one traversal a step)
   std::string integrator_id;    // that fix's ID
   int warned_integrator;    // the no-integrator warning given this run
   const double *gvec;       // fix gravity's acceleration vector, or nullptr
@@ -156,6 +164,10 @@ class PairSPH3D : public Pair {
   int list_mode() const;
   template <int LIST, int DD> void continuity_loop(const SPH3D::PairList &);
   template <int LIST, int EVFLAG, int VISC, int AV> void force_loop(const SPH3D::PairList &);
+  // one traversal: Eq. (7) with the density diffusion and Eq. (8) together (pair_sph3d_fused.cpp)
+  void rates_and_forces();
+  void force_terms();    // Eq. (8) alone, after continuity() (pair_sph3d_force.cpp)
+  template <int LIST, int EVFLAG, int VISC, int AV, int DD> void fused_loop(const SPH3D::PairList &);
 
   // init_style's parts (pair_sph3d_init.cpp)
   void allocate();

@@ -90,6 +90,29 @@ void PairSPH3D::update_density(double dt, int groupbit, double *ext)
   double *const rho = atom->rho;
   const double *const drho = atom->drho;
   const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) rho[i] += dt * drho[i];
+  limit_density(groupbit, ext);
+  comm->forward_comm_pair(this);
+  if (par.wall_rho) extrapolate_boundary_density(groupbit);
+}
+
+void PairSPH3D::forward_density()
+{
+  comm->forward_comm_pair(this);
+}
+
+/* ----------------------------------------------------------------------
+   the floors and bounds of the densities just integrated (update_density,
+   or fix sph3d/verlet's own updates): rho >= the type's floor, densitybound's
+   warning and hard bound, ext widened to the fluid's extremes
+------------------------------------------------------------------------- */
+
+void PairSPH3D::limit_density(int groupbit, double *ext)
+{
+  double *const rho = atom->rho;
+  const int *const mask = atom->mask;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
   int beyond = 0, hard = -1;
@@ -97,7 +120,7 @@ void PairSPH3D::update_density(double dt, int groupbit, double *ext)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int t = type[i];
-    double r = rho[i] + dt * drho[i];
+    double r = rho[i];
     if (r < rho_floor[t]) r = rho_floor[t];
     rho[i] = r;
     beyond |= (r < warn_lo[t]) | (r > warn_hi[t]);
@@ -124,8 +147,6 @@ void PairSPH3D::update_density(double dt, int groupbit, double *ext)
                        par.dbound_warn);
     }
   }
-  comm->forward_comm_pair(this);
-  if (par.wall_rho) extrapolate_boundary_density(groupbit);
 }
 
 /* ----------------------------------------------------------------------

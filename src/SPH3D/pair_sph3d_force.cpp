@@ -77,12 +77,38 @@ void PairSPH3D::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (!fix_integrates) {
     if (!warned_integrator && comm->me == 0)
-      error->warning(FLERR, "pair_style sph3d: no fix sph3d/euler: the densities are not integrated (Eq. 7), "
+      error->warning(FLERR, "pair_style sph3d: no fix sph3d/euler or sph3d/verlet: the densities are not integrated (Eq. 7), "
                      "only their rates computed");
     warned_integrator = 1;
     continuity();    // the rates of this step, from the same x and v as the forces
   }
-  particle_state();
+  if (one_pass) {
+    rates_and_forces();    // Eqs. (7) and (8) in one traversal (pair_sph3d_fused.cpp)
+  } else {
+    particle_state();
+    force_terms();
+  }
+
+  if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
+    const PairList L = lists();
+    entries = 0;
+    for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
+    entries_at = neighbor->ncalls;
+  }
+  pvector[0] = (double) npairs;
+  pvector[1] = (double) entries;
+  pvector[2] = (double) half.builds;
+  pvector[3] = half.seconds;
+  pvector[4] = (double) npips;
+  pvector[5] = (double) simd_path / comm->nprocs;    // compute pair sums over ranks: their mean path
+}
+
+/* ----------------------------------------------------------------------
+   Eq. (8) of the two-traversal step, over the list continuity() used
+------------------------------------------------------------------------- */
+
+void PairSPH3D::force_terms()
+{
 
   // the loops that exist: [list mode][evflag][viscosity][terms: bit 0 artificial viscosity, bit 1
   // wallpull no] (a scene without a term does not pay for it)
@@ -105,19 +131,6 @@ void PairSPH3D::compute(int eflag, int vflag)
   npairs = npips = 0;
   (this->*loops[mode][evflag ? 1 : 0][4 * visc + av])(lists());
   if (transport_on()) transport_terms(lists(), mode);    // pair_sph3d_transport.cpp
-
-  if (entries_at != neighbor->ncalls) {    // the list changes only when LAMMPS rebuilds
-    const PairList L = lists();
-    entries = 0;
-    for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
-    entries_at = neighbor->ncalls;
-  }
-  pvector[0] = (double) npairs;
-  pvector[1] = (double) entries;
-  pvector[2] = (double) half.builds;
-  pvector[3] = half.seconds;
-  pvector[4] = (double) npips;
-  pvector[5] = (double) simd_path / comm->nprocs;    // compute pair sums over ranks: their mean path
 }
 
 /* ----------------------------------------------------------------------

@@ -78,7 +78,8 @@ void PairSPH3D::init_style()
                  "length {:.6g} in {}: reduce h or the skin, or enlarge the box",
                  reach, prd[d], "xyz"[d]);
 
-  fix_integrates = 0;    // fix sph3d/euler claims Eq. (7) again in its init()
+  fix_integrates = 0;    // fix sph3d/euler or sph3d/verlet claims Eq. (7) again in its init()
+  one_pass = 0;
   integrator_id.clear();
   // the density diffusion's explicit limit at the step of the deck (an adaptive step checks its own)
   if (par.ddiff > 0.0 && modify->find_fix_by_style("^sph3d/dt") < 0) check_ddiff_step(update->dt, "timestep");
@@ -118,12 +119,13 @@ void PairSPH3D::init_style()
    to it. Reset by init_style, which runs before the fixes' init.
 ------------------------------------------------------------------------- */
 
-void PairSPH3D::integrate_density_by_fix(const char *fix_id)
+void PairSPH3D::integrate_density_by_fix(const char *fix_id, int one_traversal)
 {
   if (fix_integrates)
     error->all(FLERR, "fix {}: fix {} already integrates the densities and positions of pair_style sph3d: one "
                "SPH3D integrator a run (two would move each particle twice a step)", fix_id, integrator_id);
   fix_integrates = 1;
+  one_pass = one_traversal;
   integrator_id = fix_id;
 }
 

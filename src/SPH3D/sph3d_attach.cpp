@@ -22,6 +22,7 @@
 #include "compute_sph3d_probe.h"
 #include "fix_sph3d_dt.h"
 #include "fix_sph3d_euler.h"
+#include "fix_sph3d_verlet.h"
 #include "fix_sph3d_flowrate.h"
 #include "fix_sph3d_sample.h"
 #include "pair_sph3d.h"
@@ -44,6 +45,7 @@ struct FixEntry {
 };
 const FixEntry fix_styles[] = {
     {"sph3d/euler", &fix_creator<FixSPH3DEuler>},
+    {"sph3d/verlet", &fix_creator<FixSPH3DVerlet>},
     {"sph3d/dt", &fix_creator<FixSPH3DDt>},
     {"sph3d/flowrate", &fix_creator<FixSPH3DFlowrate>},
     {"sph3d/sample", &fix_creator<FixSPH3DSample>},

@@ -170,6 +170,69 @@ int geometry_portable(const int *jlist, int jnum, const uint64_t *mask, const do
   return geometry_scalar<dwr_portable>(jlist, jnum, mask, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr);
 }
 
+/* ----------------------------------------------------------------------
+   the one-traversal loop's geometry: every entry within the support, without
+   branches, then W'(r)/r and r^2/(r^2+eta^2) in a vectorised loop
+------------------------------------------------------------------------- */
+
+#define SPH3D_DWR_RR_ARGS                                                                                     \
+  int n, const double *__restrict dx, const double *__restrict dy, const double *__restrict dz,               \
+      double *__restrict dwr, double *__restrict rr, const PairConstants &kc
+#define SPH3D_DWR_RR_BODY                                                                                     \
+  {                                                                                                            \
+    for (int k = 0; k < n; k++) dwr[k] = grad_over_r(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k], kc, rr[k]); \
+  }
+__attribute__((noinline)) void dwr_rr_portable(SPH3D_DWR_RR_ARGS) SPH3D_DWR_RR_BODY
+#if SPH3D_X86
+__attribute__((noinline, target("avx2"))) void dwr_rr_avx2(SPH3D_DWR_RR_ARGS) SPH3D_DWR_RR_BODY
+__attribute__((noinline, target("avx512f,avx512vl"))) void dwr_rr_avx512(SPH3D_DWR_RR_ARGS) SPH3D_DWR_RR_BODY
+#endif
+typedef void (*DwrRrFn)(int, const double *, const double *, const double *, double *, double *,
+                        const PairConstants &);
+
+template <DwrRrFn DWR>
+SPH3D_INLINE int within_scalar(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
+                               const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr,
+                               double *rr)
+{
+  const double cut2 = kc.cut2;
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj];
+    const double ddx = xi - xa[3 * j], ddy = yi - xa[3 * j + 1], ddz = zi - xa[3 * j + 2];
+    sj[n] = j;
+    dx[n] = ddx;
+    dy[n] = ddy;
+    dz[n] = ddz;
+    n += ddx * ddx + ddy * ddy + ddz * ddz < cut2;
+  }
+  DWR(n, dx, dy, dz, dwr, rr, kc);
+  return n;
+}
+
+int within_portable(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
+                    const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr, double *rr)
+{
+  return within_scalar<dwr_rr_portable>(jlist, jnum, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr, rr);
+}
+
+#if SPH3D_X86
+__attribute__((target("avx2"))) int within_avx2(const int *jlist, int jnum, const double *xa, double xi, double yi,
+                                                 double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
+                                                 double *dz, double *dwr, double *rr)
+{
+  return within_scalar<dwr_rr_avx2>(jlist, jnum, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr, rr);
+}
+
+__attribute__((target("avx512f,avx512vl"))) int within_avx512(const int *jlist, int jnum, const double *xa,
+                                                               double xi, double yi, double zi,
+                                                               const PairConstants &kc, int *sj, double *dx,
+                                                               double *dy, double *dz, double *dwr, double *rr)
+{
+  return within_scalar<dwr_rr_avx512>(jlist, jnum, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr, rr);
+}
+#endif
+
 // the build's candidate test (sph3d_simd.h)
 SPH3D_INLINE int scan_scalar(const ScanRow &r, int k0, int k1, int *__restrict out)
 {
@@ -355,6 +418,15 @@ ForceGeometryFn SPH3D::force_geometry(int path)
   if (path == SIMD_AVX2) return &geometry_avx2;
 #endif
   return &geometry_portable;
+}
+
+SupportGeometryFn SPH3D::support_geometry(int path)
+{
+#if SPH3D_X86
+  if (path == SIMD_AVX512) return &within_avx512;
+  if (path == SIMD_AVX2) return &within_avx2;
+#endif
+  return &within_portable;
 }
 
 ScanRowFn SPH3D::scan_row(int path)
