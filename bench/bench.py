@@ -113,39 +113,61 @@ def part_peer(cfg, work, out):
     # the same neighbours: both codes' lists at step 0 of the same state
     a0 = window("sph3d", st, work / "peer_n_sph3d", 0, adaptive="no", dtf=0.2)
     b0 = window("peer", st, work / "peer_n_peer", 0)
+    # four codes a round, interleaved: SPH3D with fix sph3d/euler (two traversals a step) and with fix
+    # sph3d/verlet (one), the peer with sph/taitwater/morris and with sph/taitwater (its artificial viscosity)
+    codes = {"sph3d": ("sph3d", {"adaptive": "no", "dtf": 0.2, "integrator": "euler"}),
+             "sph3d_verlet": ("sph3d", {"adaptive": "no", "dtf": 0.2, "integrator": "verlet"}),
+             "peer": ("peer", {"pstyle": "morris"}),
+             "peer_monaghan": ("peer", {"pstyle": "monaghan", "alpha": 1.0})}
     rounds = []
     for k in range(cfg["peer_rounds"]):
-        a = window("sph3d", st, work / ("peer_A%d" % k), steps, adaptive="no", dtf=0.2)
-        b = window("peer", st, work / ("peer_B%d" % k), steps)
-        rounds.append({"sph3d": a, "peer": b, "ratio": b["step_ms"] / a["step_ms"]})
+        r = {name: window(code, st, work / ("peer_%s_%d" % (name, k)), steps, **extra)
+             for name, (code, extra) in codes.items()}
+        r["ratio"] = r["peer"]["step_ms"] / r["sph3d"]["step_ms"]
+        r["ratio_verlet"] = r["peer"]["step_ms"] / r["sph3d_verlet"]["step_ms"]
+        r["ratio_verlet_monaghan"] = r["peer_monaghan"]["step_ms"] / r["sph3d_verlet"]["step_ms"]
+        rounds.append(r)
     own = window("sph3d", st, work / "peer_own_dt", steps)    # SPH3D at its own adaptive step
+    own_v = window("sph3d", st, work / "peer_own_dt_verlet", steps, integrator="verlet")
     ratios = [r["ratio"] for r in rounds]
-    pA = np.mean([r["sph3d"]["step_ms"] for r in rounds])
-    pB = np.mean([r["peer"]["step_ms"] for r in rounds])
-    tA = own["loop_s"] / own["time_physical"] if own.get("time_physical") else None
+    mean = {name: float(np.mean([r[name]["step_ms"] for r in rounds])) for name in codes}
+    pA, pB = mean["sph3d"], mean["peer"]
+    per_phys = lambda w: w["loop_s"] / w["time_physical"] if w.get("time_physical") else None    # noqa: E731
+    tA, tV = per_phys(own), per_phys(own_v)
     tB = np.mean([r["peer"]["loop_s"] / r["peer"]["time_physical"] for r in rounds])
+    tC = np.mean([r["peer_monaghan"]["loop_s"] / r["peer_monaghan"]["time_physical"] for r in rounds])
     res = {"what": "per step on the identical dam-break particle set (state at t = %g s, dr = %g m, %d particles, "
                    "%d fluid), 1 rank, same fixed time step 0.2 h/c0 (the peer's stable one), same skin, "
-                   "sort and rebuild policy, alternating A (SPH3D) / B (peer)" % (cfg["state_t"], st["dr"],
-                                                                                st["particles"], st["fluid"]),
+                   "sort and rebuild policy, four codes a round interleaved: SPH3D with fix sph3d/euler and with "
+                   "fix sph3d/verlet, the peer with sph/taitwater/morris and with sph/taitwater" % (
+                       cfg["state_t"], st["dr"], st["particles"], st["fluid"]),
            "peer_library": lib,
+           "settings": {name: {"code": code, **{k: str(v) for k, v in extra.items()}}
+                        for name, (code, extra) in codes.items()},
            "neighbours_step0": {"sph3d_list_entries": a0.get("list_entries"),
                                 "peer_lammps_neighbors": b0.get("lammps_neighbors")},
            "rounds": rounds, "ratio_per_round": ratios, "ratio_mean": float(np.mean(ratios)),
-           "sph3d_step_ms": float(pA), "peer_step_ms": float(pB),
-           "sph3d_own_dt": own,
-           "wall_s_per_physical_s": {"sph3d_adaptive": tA, "peer_fixed_0.2": float(tB)},
-           "ratio_per_physical_second": (float(tB / tA) if tA else None)}
+           "ratio_verlet_per_round": [r["ratio_verlet"] for r in rounds],
+           "ratio_verlet_mean": float(np.mean([r["ratio_verlet"] for r in rounds])),
+           "ratio_verlet_monaghan_mean": float(np.mean([r["ratio_verlet_monaghan"] for r in rounds])),
+           "sph3d_step_ms": pA, "peer_step_ms": pB, "sph3d_verlet_step_ms": mean["sph3d_verlet"],
+           "peer_monaghan_step_ms": mean["peer_monaghan"],
+           "sph3d_own_dt": own, "sph3d_verlet_own_dt": own_v,
+           "wall_s_per_physical_s": {"sph3d_adaptive": tA, "sph3d_verlet_adaptive": tV,
+                                     "peer_fixed_0.2": float(tB), "peer_monaghan_fixed_0.2": float(tC)},
+           "ratio_per_physical_second": (float(tB / tA) if tA else None),
+           "ratio_per_physical_second_verlet": (float(min(tB, tC) / tV) if tV else None)}
     res = write(out, "peer", res)
     p = plt()
-    fig, ax = p.subplots(figsize=(7, 4))
+    fig, ax = p.subplots(figsize=(8, 4))
     x = np.arange(len(rounds))
-    ax.bar(x - 0.2, [r["sph3d"]["step_ms"] for r in rounds], 0.4, label="SPH3D")
-    ax.bar(x + 0.2, [r["peer"]["step_ms"] for r in rounds], 0.4, label="LAMMPS SPH package")
+    for k, (name, label) in enumerate((("sph3d", "SPH3D, fix sph3d/euler"), ("sph3d_verlet", "SPH3D, fix sph3d/verlet"),
+                                       ("peer", "peer, sph/taitwater/morris"), ("peer_monaghan", "peer, sph/taitwater"))):
+        ax.bar(x + 0.2 * (k - 1.5), [r[name]["step_ms"] for r in rounds], 0.2, label=label)
     finish(fig, ax, out / "peer.png", "ms per step (1 rank)",
            "identical dam-break particle set, %d particles, %s" % (st["particles"], res["machine"]["cpu"]),
-           ticks=x, ticklabels=["round %d\npeer/SPH3D = %.2f" % (k + 1, r) for k, r in enumerate(ratios)],
-           tickfont=8)
+           ticks=x, ticklabels=["round %d\nmorris peer / verlet = %.2f" % (k + 1, r["ratio_verlet"])
+                                for k, r in enumerate(rounds)], tickfont=8)
     return res
 
 

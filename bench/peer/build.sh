@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the peer of the benchmarks: LAMMPS's own SPH package (pair
-# sph/taitwater/morris, fix sph, fix sph/stationary, atom_style sph) from the
+# sph/taitwater/morris and sph/taitwater, fix sph, fix sph/stationary, atom_style sph) from the
 # Debian source package of the installed LAMMPS, as a library attached to the
 # stock Debian LAMMPS like SPH3D (bench/peer/peer_attach.cpp). Nothing of it is
 # committed: sources and library live in the cache ($SPH3D_CACHE or
@@ -15,7 +15,7 @@ srcver=$(cat "$hdr/../debian-version")
 upstream=${srcver%-*}; upstream=${upstream#*:}
 dest="$cache/peer-$srcver"
 lib="$dest/libsphpeer.so"
-files="atom_vec_sph fix_sph fix_sph_stationary pair_sph_taitwater_morris"
+files="atom_vec_sph fix_sph fix_sph_stationary pair_sph_taitwater pair_sph_taitwater_morris"
 flags="-std=c++11 -O3 -DNDEBUG -fno-math-errno -fPIC -DLAMMPS_SMALLBIG -DOMPI_SKIP_MPICXX"
 if [ ! -f "$lib" ] || [ "$here/peer_attach.cpp" -nt "$lib" ] || [ "$(cat "$dest/flags" 2>/dev/null)" != "$flags" ]; then
   tarball="$cache/lammps_${upstream}.orig.tar.xz"

@@ -18,6 +18,7 @@
 #include "atom_vec_sph.h"
 #include "fix_sph.h"
 #include "fix_sph_stationary.h"
+#include "pair_sph_taitwater.h"
 #include "pair_sph_taitwater_morris.h"
 
 #include <cstring>
@@ -27,6 +28,7 @@ using namespace LAMMPS_NS;
 namespace {
 AtomVec *atom_sph_creator(LAMMPS *lmp) { return new AtomVecSPH(lmp); }
 Pair *pair_morris_creator(LAMMPS *lmp) { return new PairSPHTaitwaterMorris(lmp); }
+Pair *pair_tait_creator(LAMMPS *lmp) { return new PairSPHTaitwater(lmp); }
 template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
 }    // namespace
 
@@ -38,7 +40,8 @@ extern "C" int sphpeer_attach(void *handle)
                     LAMMPS_VERSION, lmp->version);
   (*lmp->atom->avec_map)["sph"] = &atom_sph_creator;
   (*lmp->force->pair_map)["sph/taitwater/morris"] = &pair_morris_creator;
+  (*lmp->force->pair_map)["sph/taitwater"] = &pair_tait_creator;
   (*lmp->modify->fix_map)["sph"] = &fix_creator<FixSPH>;
   (*lmp->modify->fix_map)["sph/stationary"] = &fix_creator<FixSPHStationary>;
-  return 4;
+  return 5;
 }

@@ -12,14 +12,34 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent.parent
 
 
+def cpu_identity(cpuinfo="/proc/cpuinfo"):
+    """The CPU's family and model numbers and the vector units SPH3D's paths use (two hosts that
+    lscpu names alike, "AMD EPYC", may be Zen 2 and Zen 5: the speed differs with them)."""
+    out = {"family": None, "model": None, "vector": []}
+    try:
+        text = Path(cpuinfo).read_text()
+    except OSError:
+        return out
+    for key in ("cpu family", "model"):
+        m = re.search(r"^%s\s*:\s*(\d+)" % key, text, re.M)
+        if m:
+            out["family" if key == "cpu family" else "model"] = int(m.group(1))
+    m = re.search(r"^flags\s*:(.*)$", text, re.M)
+    flags = set(m.group(1).split()) if m else set()
+    out["vector"] = [f for f in ("sse2", "avx", "avx2", "fma", "avx512f", "avx512vl") if f in flags]
+    return out
+
+
 def machine():
-    """CPU model (lscpu), core count and today's date."""
+    """CPU model (lscpu), its family, model and vector units, core count and today's date."""
     try:
         cpu = next(l.split(":", 1)[1].strip() for l in subprocess.run(
             ["lscpu"], capture_output=True, text=True).stdout.splitlines() if l.startswith("Model name"))
     except Exception:
         cpu = platform.processor() or "unknown"
-    return {"cpu": cpu, "cores": os.cpu_count(), "date": time.strftime("%Y-%m-%d")}
+    ident = cpu_identity()
+    return {"cpu": cpu, "cpu_family": ident["family"], "cpu_model": ident["model"], "cpu_vector": ident["vector"],
+            "cores": os.cpu_count(), "date": time.strftime("%Y-%m-%d")}
 
 
 def lammps_version():

@@ -89,12 +89,12 @@ template <int LIST, int EVFLAG, int VISC, int AV, int DD> void PairSPH3D::fused_
   // the own list: the entries within the support gathered per particle (buffers for its longest row)
   const bool own = own_list && LIST == HALF_NEWTON_ON;
   const SupportGeometryFn within = support_geometry(simd_path);
-  const int maxnum = own ? half.max_entries() : 0;
-  if ((int) cbuf.size() < 5 * maxnum) cbuf.resize(5 * maxnum);
-  if ((int) sbuf.size() < maxnum) sbuf.resize(maxnum);
+  const int room = own ? half.max_entries() + 4 : 0;    // the vector paths store 4 beyond the last kept
+  if ((int) cbuf.size() < 5 * room) cbuf.resize(5 * room);
+  if ((int) sbuf.size() < room) sbuf.resize(room);
   int *const gj = sbuf.data();
-  double *const gx = cbuf.data(), *const gy = gx + maxnum, *const gz = gy + maxnum, *const gw = gz + maxnum;
-  double *const gr = gw + maxnum;
+  double *const gx = cbuf.data(), *const gy = gx + room, *const gz = gy + room, *const gw = gz + room;
+  double *const gr = gw + room;
 
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];

@@ -217,11 +217,68 @@ int within_portable(const int *jlist, int jnum, const double *xa, double xi, dou
 }
 
 #if SPH3D_X86
+/* AVX2 has no compress-store: 4 entries a vector (gathers of x, one compare), the kept lanes moved to
+   the front by a permutation from a table of the 16 masks, then stored whole (the buffers have room
+   for 4 more). The same IEEE operations on each pair as within_scalar: the same entries, the same bits. */
+struct PackTable {
+  int32_t d[16][8];    // for 4 doubles: the 32-bit lanes of the kept ones, in order
+  int32_t i[16][8];    // for 4 ints (in the low half)
+  PackTable()
+  {
+    for (int m = 0; m < 16; m++) {
+      int n = 0;
+      for (int k = 0; k < 4; k++)
+        if (m >> k & 1) {
+          d[m][2 * n] = 2 * k;
+          d[m][2 * n + 1] = 2 * k + 1;
+          i[m][n] = k;
+          n++;
+        }
+      for (int k = n; k < 4; k++) d[m][2 * k] = d[m][2 * k + 1] = i[m][k] = 0;
+      for (int k = 4; k < 8; k++) i[m][k] = 0;
+    }
+  }
+};
+static const PackTable pack_table;
+
 __attribute__((target("avx2"))) int within_avx2(const int *jlist, int jnum, const double *xa, double xi, double yi,
                                                  double zi, const PairConstants &kc, int *sj, double *dx, double *dy,
                                                  double *dz, double *dwr, double *rr)
 {
-  return within_scalar<dwr_rr_avx2>(jlist, jnum, xa, xi, yi, zi, kc, sj, dx, dy, dz, dwr, rr);
+  const __m256d vxi = _mm256_set1_pd(xi), vyi = _mm256_set1_pd(yi), vzi = _mm256_set1_pd(zi);
+  const __m256d cut2 = _mm256_set1_pd(kc.cut2);
+  int n = 0, jj = 0;
+  for (; jj + 4 <= jnum; jj += 4) {
+    const __m128i j = _mm_loadu_si128((const __m128i *) (jlist + jj));
+    // four loads of x, y, z each (AVX2's gathers were slower on Zen 3)
+    const double *const p0 = xa + 3 * jlist[jj], *const p1 = xa + 3 * jlist[jj + 1];
+    const double *const p2 = xa + 3 * jlist[jj + 2], *const p3 = xa + 3 * jlist[jj + 3];
+    const __m256d ddx = _mm256_sub_pd(vxi, _mm256_set_pd(p3[0], p2[0], p1[0], p0[0]));
+    const __m256d ddy = _mm256_sub_pd(vyi, _mm256_set_pd(p3[1], p2[1], p1[1], p0[1]));
+    const __m256d ddz = _mm256_sub_pd(vzi, _mm256_set_pd(p3[2], p2[2], p1[2], p0[2]));
+    const __m256d d2 =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ddx, ddx), _mm256_mul_pd(ddy, ddy)), _mm256_mul_pd(ddz, ddz));
+    const int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, cut2, _CMP_LT_OQ));
+    const __m256i pd = _mm256_loadu_si256((const __m256i *) pack_table.d[m]);
+    const __m256i pi = _mm256_loadu_si256((const __m256i *) pack_table.i[m]);
+    _mm256_storeu_pd(dx + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(ddx), pd)));
+    _mm256_storeu_pd(dy + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(ddy), pd)));
+    _mm256_storeu_pd(dz + n, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(ddz), pd)));
+    const __m256i jp = _mm256_permutevar8x32_epi32(_mm256_inserti128_si256(_mm256_setzero_si256(), j, 0), pi);
+    _mm_storeu_si128((__m128i *) (sj + n), _mm256_castsi256_si128(jp));
+    n += __builtin_popcount((unsigned) m);
+  }
+  for (; jj < jnum; jj++) {
+    const int j = jlist[jj];
+    const double ddx = xi - xa[3 * j], ddy = yi - xa[3 * j + 1], ddz = zi - xa[3 * j + 2];
+    sj[n] = j;
+    dx[n] = ddx;
+    dy[n] = ddy;
+    dz[n] = ddz;
+    n += ddx * ddx + ddy * ddy + ddz * ddz < kc.cut2;
+  }
+  dwr_rr_avx2(n, dx, dy, dz, dwr, rr, kc);
+  return n;
 }
 
 __attribute__((target("avx512f,avx512vl"))) int within_avx512(const int *jlist, int jnum, const double *xa,

@@ -68,7 +68,7 @@ ForceGeometryFn force_geometry(int path);
 
 /* the one-traversal loop's pair geometry (pair_sph3d_fused.cpp): the entries of one particle's list
    within the support (selected without branches, order kept) into sj, r_ab into dx, dy, dz, W'(r)/r
-   into dwr and r^2/(r^2+eta^2) into rr (each with room for jnum); returns their number */
+   into dwr and r^2/(r^2+eta^2) into rr (each with room for jnum + 4); returns their number */
 typedef int (*SupportGeometryFn)(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
                                  const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr,
                                  double *rr);
