@@ -34,7 +34,8 @@ from sph3d.cases import dambreak, poiseuille  # noqa: E402
 from sph3d.run import EXAMPLES, run_deck  # noqa: E402
 
 DECK = HERE / "in.stability"
-DEFAULTS = {"cfl": 0.4, "fcoef": 0.25, "c0fac": 10, "hfac": 1.2, "jitter": 0.0, "stab": "fourtakas"}
+DEFAULTS = {"cfl": 0.4, "fcoef": 0.25, "c0fac": 10, "hfac": 1.2, "jitter": 0.0, "stab": "fourtakas",
+            "integrator": "euler"}
 SWEEPS = {"cfl": [0.2, 0.6, 0.8, 1.0, 1.5, 2.0, 3.0], "fcoef": [0.5], "c0fac": [5, 20], "hfac": [1.0, 1.5, 2.0],
           "jitter": [0.05, 0.1, 0.2], "stab": ["none", "avisc", "molteni"]}
 # what each case runs: its resolution and end time, and the knobs it sweeps
@@ -134,7 +135,7 @@ def run_box_case(case, cfg, knobs, wd):
 
 
 def run_dambreak(cfg, knobs, wd):
-    v = {"cfl": DEFAULTS["cfl"], "fcoef": DEFAULTS["fcoef"]}
+    v = {"cfl": DEFAULTS["cfl"], "fcoef": DEFAULTS["fcoef"], "integrator": DEFAULTS["integrator"]}
     v.update(knobs)
     try:
         res = dambreak.validate_dambreak("default", wd, nprocs=1, extra=dict(v, dr=cfg["dr"], tend=cfg["tend"]))
@@ -149,7 +150,7 @@ def run_dambreak(cfg, knobs, wd):
 
 
 def run_channel(cfg, knobs, wd):
-    v = {"cfl": DEFAULTS["cfl"], "hfac": DEFAULTS["hfac"]}
+    v = {"cfl": DEFAULTS["cfl"], "hfac": DEFAULTS["hfac"], "integrator": DEFAULTS["integrator"]}
     v.update(knobs)
     try:
         r = poiseuille.poiseuille_steady(wd, cfg["N"], "monaghan", 0.01, variables=v)
@@ -243,8 +244,12 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="cells run side by side")
     ap.add_argument("--out", default=str(ROOT / "docs" / "stability"))
     ap.add_argument("--work", default=str(ROOT / "out" / "stability"))
+    ap.add_argument("--integrator", default="euler", choices=["euler", "verlet"],
+                    help="the time step of every cell (verlet: the map's files are map_verlet.*)")
     a = ap.parse_args()
-    out, work = Path(a.out), Path(a.work) / a.set
+    DEFAULTS["integrator"] = a.integrator
+    stem = "map" if a.integrator == "euler" else "map_" + a.integrator
+    out, work = Path(a.out), Path(a.work) / a.set / a.integrator
     out.mkdir(parents=True, exist_ok=True)
     todo = cells(a.set)
     t0 = time.time()
@@ -256,11 +261,11 @@ def main():
                       "symplectic Euler (bench/stability.py acoustic_cfl_limit)"}
     res = dict(provenance.header(), set=a.set, defaults=DEFAULTS, cases=SETS[a.set], cells=recs,
                wall_s=time.time() - t0, examples=str(EXAMPLES), theory=theory)
-    (out / "map.json").write_text(json.dumps(res, indent=1, default=str) + "\n")
-    plot(res, out / "map.png")
-    table(res, out / "map.md")
+    (out / (stem + ".json")).write_text(json.dumps(res, indent=1, default=str) + "\n")
+    plot(res, out / (stem + ".png"))
+    table(res, out / (stem + ".md"))
     print("stability: %d cells, %d failed, %.0f s; wrote %s" % (
-        len(recs), sum(not r["finished"] for r in recs), res["wall_s"], out / "map.json"), file=sys.stderr)
+        len(recs), sum(not r["finished"] for r in recs), res["wall_s"], out / (stem + ".json")), file=sys.stderr)
 
 
 if __name__ == "__main__":
