@@ -9,6 +9,9 @@ MARIN (H2, H4, P1) and its run time.
         [--out docs/validation/dambreak_scan]
     /usr/bin/python3 bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 ...
         (the default options at each dr: OUT/convergence.json, rows added to what is there)
+    /usr/bin/python3 bench/dambreak_scan.py --integrators 0.04 0.0275 [--which euler verlet]
+        (the default options with fix sph3d/euler and with fix sph3d/verlet at each dr, one after
+        the other on the same host: OUT/integrators.json, rows added to what is there)
 
 Writes OUT/scan_<dr>.json (every run's validate summary without its series),
 OUT/scan_<dr>.md (the table) and OUT/scan_<dr>.png (error against run time).
@@ -120,9 +123,30 @@ def main():
     ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "dambreak_scan"))
     ap.add_argument("--work", default=str(ROOT / "out" / "dambreak_scan"))
     ap.add_argument("--convergence", nargs="*", type=float, default=None)
+    ap.add_argument("--integrators", nargs="*", type=float, default=None)
+    ap.add_argument("--which", nargs="*", default=["euler", "verlet"], choices=["euler", "verlet"])
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
+    if a.integrators:
+        ipath = out / "integrators.json"
+        rows = json.loads(ipath.read_text()) if ipath.exists() else {}
+        for dr in a.integrators:
+            for integ in a.which:
+                extra = {"dr": dr, "snapshots": "no", "integrator": integ}
+                t0 = time.time()
+                try:
+                    res = validate_dambreak("default", Path(a.work) / ("integ_%g_%s" % (dr, integ)), nprocs=a.np,
+                                            extra=extra)
+                    res.pop("_series", None)
+                    row = {"options": extra, "figures": figures(res), "summary": res}
+                except RuntimeError as e:
+                    err = [l for l in str(e).splitlines() if "ERROR" in l] or str(e).splitlines()[-1:]
+                    row = {"options": extra, "failed": err[0].strip()[:200], "wall_s": time.time() - t0}
+                rows.setdefault("%g" % dr, {})[integ] = row
+                print(dr, integ, json.dumps(row.get("figures", row.get("failed"))), flush=True)
+                write_json(rows, ipath)
+        return
     if a.convergence:
         cpath = out / "convergence.json"
         conv = json.loads(cpath.read_text()) if cpath.exists() else {}

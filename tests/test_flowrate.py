@@ -3,7 +3,8 @@ H/dr = 12, morris form, 1.5 viscous times): the bulk velocity reaches U0 = 2/3
 within 1 % and stays there; the converged force equals the analytic one within
 5 %; F does not oscillate (its relative standard deviation over the second
 half is below 1 %); and a run split by a restart ends with the same F and bulk
-velocity as the unsplit run, to round-off.
+velocity as the unsplit run, to round-off. The channel runs with fix sph3d/euler and with fix
+sph3d/verlet, to the same bounds.
 
 The analytic force: a plane Poiseuille flow of bulk velocity U_b needs
 F = 12 nu U_b / H^2. The fix measures the mean over particles, which sit on
@@ -12,6 +13,7 @@ the deck asks to be U_b N/(N-1) (the same flux), so F is compared with
 U0 / mean_k(z_k (H-z_k)/(2 nu)) (= 8.05 here, against 12 nu U_b/H^2 = 8)."""
 
 import numpy as np
+import pytest
 
 from conftest import EXAMPLES, PREAMBLE, run_lmp
 from sph3d import lammps_log
@@ -20,8 +22,10 @@ N = 12
 DECK = EXAMPLES / "poiseuille" / "in.poiseuille"
 
 
-def test_flowrate_channel(tmp_path):
-    run_lmp(DECK, tmp_path, vars_=dict(H=1, nu=1, ub=2.0 / 3.0, tend=1.5, N=N, visc="morris", drive="flowrate"))
+@pytest.mark.parametrize("integrator", ["euler", "verlet"])
+def test_flowrate_channel(tmp_path, integrator):
+    run_lmp(DECK, tmp_path, vars_=dict(H=1, nu=1, ub=2.0 / 3.0, tend=1.5, N=N, visc="morris", drive="flowrate",
+                                       integrator=integrator))
     th = lammps_log.thermo(tmp_path / "log.lammps")[1]
     u0 = 2.0 / 3.0 * N / (N - 1)   # the fix's target: the deck's U_b N/(N-1)
     half = th[len(th) // 2:]

@@ -5,8 +5,8 @@ Asserted at a coarse size (dr = 2.5 cm, 8 layers of water): no fluid particle
 ever behind the piston's front face at 0.5 m/s (0.48 s), none below its top at
 2 m/s (0.2 s; the impulsive start throws a jet that may fall over the top, and
 by 0.28 s over the tank's far wall), nothing lost, and no LAMMPS warning of a
-double integration. The issue that asked for it saw 93 of 3,510 fluid
-particles behind the piston at 0.5 m/s."""
+double integration; the 0.5 m/s case with fix sph3d/verlet too. The issue that
+asked for it saw 93 of 3,510 fluid particles behind the piston at 0.5 m/s."""
 
 import re
 
@@ -19,9 +19,10 @@ from sph3d import lammps_log
 DECK = EXAMPLES / "piston" / "in.piston"
 
 
-@pytest.mark.parametrize("upist,tend", [(0.5, 0.48), (2.0, 0.2)])
-def test_piston_keeps_the_water_in_front(tmp_path, upist, tend):
-    p = run_lmp(DECK, tmp_path, np_=2, vars_={"dr": 0.025, "upist": upist, "tend": tend, "edir": EXAMPLES})
+@pytest.mark.parametrize("upist,tend,integrator", [(0.5, 0.48, "euler"), (2.0, 0.2, "euler"), (0.5, 0.48, "verlet")])
+def test_piston_keeps_the_water_in_front(tmp_path, upist, tend, integrator):
+    p = run_lmp(DECK, tmp_path, np_=2, vars_={"dr": 0.025, "upist": upist, "tend": tend, "edir": EXAMPLES,
+                                              "integrator": integrator})
     assert "time integrated more than once" not in p.stdout
     m = re.search(r"Fix halt condition for fix-id stop met on step \d+ with value (\S+)", p.stdout)
     assert m and float(m.group(1)) >= tend, p.stdout[-2000:]    # the run reached tend

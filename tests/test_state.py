@@ -85,7 +85,8 @@ def test_restart_continues_exactly(tmp_path, integrator):
         (tmp_path / d).mkdir()
     dt = 0.4 * 1.2 * 0.02 / (10.0 * (2 * 9.81 * 0.2) ** 0.5)
     fix = "fix            step all sph3d/%s\n" % integrator
-    first = collapse(60).replace("fix            step all sph3d/euler\n", fix)
+    first = collapse(60).replace("fix            step all sph3d/${integrator}\n", fix)
+    assert fix in first
     after = AFTER.replace("fix            step all sph3d/euler\n", fix)
     whole = first + "\n" + after.replace("fix            grav fluid gravity 9.81 vector 0 0 -1\n", "") \
         .replace(fix, "").replace("compute        rho all property/atom rho\n", "") \
@@ -111,7 +112,8 @@ def test_verlet_continues_its_step_across_runs(tmp_path):
     # The bound, 1e-10 m, is 1e6 round-offs of a 0.2-m scene and 1e-4 of the error it guards against.
     fix = "fix            step all sph3d/verlet\n"
     dt = 0.4 * 1.2 * 0.02 / (10.0 * (2 * 9.81 * 0.2) ** 0.5)
-    base = collapse(60).replace("fix            step all sph3d/euler\n", fix)
+    base = collapse(60).replace("fix            step all sph3d/${integrator}\n", fix)
+    assert fix in base
     tail = "\ncompute rho2 all property/atom rho\ndump fin all custom {n} final.dump id type x y z vx vy vz c_rho2\n" \
            "dump_modify fin format float %.17g first no\n"
     for d, runs in (("one", "run 120\n"), ("two", "run 60\nrun 60\n")):

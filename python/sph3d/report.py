@@ -57,11 +57,13 @@ def _script(root, name):
     return mod
 
 
-def _stability_md(root, rec):
-    import tempfile
-    with tempfile.TemporaryDirectory() as d:
-        _script(root, "stability").table(rec["stability"], Path(d) / "map.md")
-        return (Path(d) / "map.md").read_text()
+def _stability_md(key):
+    def make(root, rec):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            _script(root, "stability").table(rec[key], Path(d) / "map.md")
+            return (Path(d) / "map.md").read_text()
+    return make
 
 
 def _disorder_md(key):
@@ -79,7 +81,8 @@ GENERATED = {
     "validation/hill/scan.md": lambda root, rec: _script(root, "hill_scan").table(rec["hill_scan"]),
     "validation/dambreak_scan/scan_0p04.md": lambda root, rec: _script(root, "dambreak_scan").table(
         rec["dambreak_scan"], 0.04),
-    "stability/map.md": _stability_md,
+    "stability/map.md": _stability_md("stability"),
+    "stability/map_verlet.md": _stability_md("stability_verlet"),
     "validation/poiseuille/disorder.md": _disorder_md("poiseuille_disorder"),
     "validation/poiseuille/transport.md": _disorder_md("poiseuille_transport"),
 }

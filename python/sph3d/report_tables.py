@@ -240,8 +240,8 @@ def t_wavemaker(rec):
                   "behind the piston", "run time"], rows) + source(rec, "wavemaker")
 
 
-def t_stability(rec):
-    s = rec["stability"]
+def t_stability(rec, key="stability"):
+    s = rec[key]
     by = {}
     for c in s["cells"]:
         by.setdefault(c["case"], []).append(c)
@@ -256,7 +256,11 @@ def t_stability(rec):
                      f(max(below), "%.1f") if below else "-", ", ".join(failed) or "none"])
     return table(["case", "cells", "defaults finish", "defaults: largest ρ/ρ₀ − 1",
                   "largest CFL with every smaller one finished",
-                  "cells that did not finish"], rows) + source(rec, "stability")
+                  "cells that did not finish"], rows) + source(rec, key)
+
+
+def t_stability_verlet(rec):
+    return t_stability(rec, "stability_verlet")
 
 
 # ---------------------------------------------------------------- benchmarks
@@ -266,17 +270,63 @@ def host(d):
     return "%s, %s, commit %s" % (m["date"], m["cpu"], d.get("commit", "?"))
 
 
+def vector_of(d):
+    """'AVX2, family 25 model 1' where the record says (older records name the CPU only)."""
+    m = d["machine"]
+    if m.get("cpu_family") is None:
+        return "-"
+    v = m.get("cpu_vector", [])
+    return "%s, family %s model %s" % ("AVX-512" if "avx512f" in v else "AVX2" if "avx2" in v else "SSE2",
+                                       m["cpu_family"], m["cpu_model"])
+
+
 def t_bench_peer(rec):
     rows = []
-    for k in ("bench_peer", "bench_peer_xeon"):
+    for k in ("bench_peer_verlet", "bench_peer", "bench_peer_xeon"):
         p = rec[k]
-        rows.append([host(p), f(p["sph3d_step_ms"], "%.1f ms"), f(p["peer_step_ms"], "%.1f ms"),
+        v = p.get("sph3d_verlet_step_ms")
+        rows.append([host(p), vector_of(p), f(p["sph3d_step_ms"], "%.1f ms"), f(v, "%.1f ms"),
+                     f(p["peer_step_ms"], "%.1f ms"), f(p.get("peer_monaghan_step_ms"), "%.1f ms"),
                      f(p["ratio_mean"], "%.2f×") + " (rounds %s)" % ", ".join("%.2f" % x for x in p["ratio_per_round"]),
-                     f(p["ratio_per_physical_second"], "%.2f×"), p["sph3d_own_dt"].get("simd_path", "?")])
-    return table(["measured", "SPH3D per step", "peer per step", "peer / SPH3D, same δt", "per physical second",
-                  "SPH3D vector path"], rows) + \
-        "\n\n*The peer: LAMMPS's SPH package, `pair_style sph/taitwater/morris` (no artificial viscosity), at its " \
-        "stable 0.2 h/c₀; from `docs/%s`, `docs/%s`.*" % (rec.name("bench_peer"), rec.name("bench_peer_xeon"))
+                     (f(p["ratio_verlet_mean"], "%.2f×") + " (rounds %s)" % ", ".join(
+                         "%.2f" % x for x in p["ratio_verlet_per_round"])) if v else "-",
+                     f(p.get("ratio_verlet_monaghan_mean"), "%.2f×"),
+                     f(p["ratio_per_physical_second"], "%.2f×") + " / " + f(p.get("ratio_per_physical_second_verlet"),
+                                                                               "%.2f×"),
+                     p["sph3d_own_dt"].get("simd_path", "?")])
+    return table(["measured", "CPU", "SPH3D Euler per step", "SPH3D Verlet per step", "peer (morris) per step",
+                  "peer (sph/taitwater) per step", "peer (morris) / Euler", "peer (morris) / Verlet",
+                  "peer (sph/taitwater) / Verlet", "per physical second, Euler / Verlet", "SPH3D vector path"],
+                 rows) + \
+        "\n\n*The peers: LAMMPS's SPH package, `pair_style sph/taitwater/morris` (Morris's viscosity) and " \
+        "`sph/taitwater` (Monaghan's artificial viscosity, α = 1.0 as the package's docs), both at 0.2 h/c₀ (the " \
+        "largest of 0.4, 0.2, 0.1 at which the morris peer kept its fluid; not measured for sph/taitwater); " \
+        "\"per physical second\" runs SPH3D at its own adaptive step against the faster peer. From %s.*" % ", ".join(
+            "`docs/%s`" % rec.name(k) for k in ("bench_peer_verlet", "bench_peer", "bench_peer_xeon"))
+
+
+def t_dambreak_integrators(rec):
+    rows = []
+    d = rec["dambreak_integrators"]
+    for dr in sorted(d, key=float, reverse=True):
+        for integ in ("euler", "verlet"):
+            r = d[dr].get(integ)
+            if r is None:
+                continue
+            if "failed" in r:
+                rows.append(["%.4g m" % float(dr), integ, "**failed**: " + r["failed"].replace("|", "/")[:90]] +
+                            ["-"] * 10)
+                continue
+            g, sm = r["figures"], r["summary"]
+            rows.append(["%.4g m" % float(dr), integ, "{:,}".format(sm["steps"]), "%.0f s" % sm["loop_s"],
+                         f(g["H2 rms 0-2.5"], "%.3f m"), f(g["H2 rms 2.5-6"], "%.3f m"), f(g["H2 lag"], "%.2f s"),
+                         f(g["H4 rms 0-2.5"], "%.3f m"), f(g["H4 rms 2.5-6"], "%.3f m"), f(g["H4 lag"], "%.2f s"),
+                         f(g["P1 5ms peak error"] + 1, "%.2f"), pct(g["P1 mean 1-2.5 error"]),
+                         "%d / %d" % (g["lost"], g["behind walls"])])
+    return table(["δr", "integrator", "steps", "loop (2 ranks)", "H2 RMS 0–2.5 s", "H2 RMS 2.5–6 s", "H2 lag",
+                  "H4 RMS 0–2.5 s", "H4 RMS 2.5–6 s", "H4 lag", "P1 5-ms peak / measured", "P1 mean 1–2.5 s",
+                  "lost / behind walls"], rows) + \
+        source(rec, "dambreak_integrators")
 
 
 def t_bench_throughput(rec):
@@ -401,7 +451,7 @@ TABLES = {
     "parallel": t_parallel, "tank": t_tank, "hill-convergence": t_hill_convergence, "hill-stations": t_hill_stations,
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
-    "stability": t_stability, "bench-peer": t_bench_peer, "bench-throughput": t_bench_throughput,
+    "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators, "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
     "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
 }
