@@ -1,6 +1,7 @@
 """An isolated fluid blob (no walls, no gravity, random velocities) conserves
 total momentum: the pair forces are antisymmetric, so the change per step is
-round-off only. Tolerance 1e-12 of the momentum scale sum(m |u|) after 1000
+round-off only, with fix sph3d/euler and with fix sph3d/verlet (its two half kicks are each
+antisymmetric). Tolerance 1e-12 of the momentum scale sum(m |u|) after 1000
 steps (measured: ~1e-15)."""
 
 import numpy as np
@@ -9,8 +10,10 @@ import pytest
 from conftest import SETUP
 
 
-@pytest.mark.parametrize("form,summation", [("monaghan", "fast"), ("morris", "fast"), ("monaghan", "ordered")])
-def test_blob_momentum(lammps_instance, form, summation):
+@pytest.mark.parametrize("form,summation,integrator", [("monaghan", "fast", "euler"), ("morris", "fast", "euler"),
+                                                       ("monaghan", "ordered", "euler"), ("monaghan", "fast", "verlet"),
+                                                       ("morris", "ordered", "verlet")])
+def test_blob_momentum(lammps_instance, form, summation, integrator):
     L = lammps_instance
     L.commands_string(SETUP + f"""region box block -1 1 -1 1 -1 1
 create_box 1 box
@@ -23,7 +26,7 @@ set group all sph/rho 1000
 displace_atoms all random 0.001 0.001 0.001 12345 units box
 pair_style sph3d 0.012 viscosity {form} summation {summation}
 pair_coeff 1 1 fluid 1000 10 7 1.0e-3
-fix 1 all sph3d/euler
+fix 1 all sph3d/{integrator}
 timestep 2.0e-4
 """)
     n = L.get_natoms()

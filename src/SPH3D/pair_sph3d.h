@@ -29,6 +29,7 @@
 #include "pair.h"
 #include "sph3d_eos.h"
 #include "sph3d_half_list.h"
+#include "sph3d_pair_terms.h"
 #include "sph3d_params.h"
 
 #include <string>
@@ -164,6 +165,21 @@ class PairSPH3D : public Pair {
   int list_mode() const;
   template <int LIST, int DD> void continuity_loop(const SPH3D::PairList &);
   template <int LIST, int EVFLAG, int VISC, int AV> void force_loop(const SPH3D::PairList &);
+  // the energy/virial tally of one pair of a loop (LAMMPS's ev_tally family; the full list meets each
+  // pair from both sides and tallies half; the Morris force is not central: its components)
+  template <int LIST, int VISC>
+  void tally_pair(int i, int j, int nlocal, double fx, double fy, double fz, double fpair, double dx, double dy,
+                  double dz)
+  {
+    if (LIST == FULL_ORDERED) {
+      if (VISC == SPH3D::VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+      else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
+    } else if (VISC == SPH3D::VISC_MORRIS) {
+      ev_tally_xyz(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    } else {
+      ev_tally(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fpair, dx, dy, dz);
+    }
+  }
   // one traversal: Eq. (7) with the density diffusion and Eq. (8) together (pair_sph3d_fused.cpp)
   void rates_and_forces();
   void force_terms();    // Eq. (8) alone, after continuity() (pair_sph3d_force.cpp)

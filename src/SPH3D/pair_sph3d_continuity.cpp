@@ -329,13 +329,8 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
       row_fn(step, row, drhoi);
       words += nw;
     } else {
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= kc.cut2) continue;
-        double rsq_reg;
-        const double dwr = grad_over_r(rsq, kc, rsq_reg);
+      within_pairs(jlist, jnum, xa, xi, yi, zi, kc, [&](int j, double dx, double dy, double dz, double dwr,
+                                                         double rsq_reg) {
         const double ur = (vxi - va[3 * j]) * dx + (vyi - va[3 * j + 1]) * dy + (vzi - va[3 * j + 2]) * dz;
         const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kk[j]) * (g[0] * dx + g[1] * dy + g[2] * dz) : 0.0;
         double dri, drj;
@@ -343,7 +338,7 @@ template <int LIST, int DD> void PairSPH3D::continuity_loop(const PairList &L)
                           drj);
         drhoi += dri;
         if (LIST == HALF_NEWTON_ON || (LIST == HALF_NEWTON_OFF && j < nlocal)) drho[j] += drj;
-      }
+      });
     }
     drho[i] += drhoi;
   }

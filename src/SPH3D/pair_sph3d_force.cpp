@@ -282,17 +282,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
         fa[3 * j + 1] -= fy;
         fa[3 * j + 2] -= fz;
       }
-      if (EVFLAG) {
-        if (LIST == FULL_ORDERED) {
-          // each pair is met from both sides: tally half
-          if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-          else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
-        } else if (VISC == VISC_MORRIS) {
-          ev_tally_xyz(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-        } else {
-          ev_tally(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fpair, dx, dy, dz);
-        }
-      }
+      if (EVFLAG) tally_pair<LIST, VISC>(i, j, nlocal, fx, fy, fz, fpair, dx, dy, dz);
     };
     // OWN_SUPPORT: the entries the continuity loop of this step found within the support (a bit each)
     support_pairs(LIST == OWN_SUPPORT ? support.mask.data() + support.first[ii] : nullptr, geometry, jlist, jnum,

@@ -131,30 +131,13 @@ template <int LIST, int EVFLAG, int VISC, int AV, int DD> void PairSPH3D::fused_
         fa[3 * j + 1] -= fy;
         fa[3 * j + 2] -= fz;
       }
-      if (EVFLAG) {
-        if (LIST == FULL_ORDERED) {
-          if (VISC == VISC_MORRIS) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-          else ev_tally_full(i, 0.0, 0.0, fpair, dx, dy, dz);
-        } else if (VISC == VISC_MORRIS) {
-          ev_tally_xyz(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-        } else {
-          ev_tally(i, j, nlocal, LIST != HALF_NEWTON_OFF, 0.0, 0.0, fpair, dx, dy, dz);
-        }
-      }
+      if (EVFLAG) tally_pair<LIST, VISC>(i, j, nlocal, fx, fy, fz, fpair, dx, dy, dz);
     };
     if (own) {
       const int n = within(jlist, jnum, xa, xi, yi, zi, kc, gj, gx, gy, gz, gw, gr);
       for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k], gr[k]);
     } else {
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= kc.cut2) continue;
-        double rr;
-        const double dwr = grad_over_r(rsq, kc, rr);
-        pair(j, dx, dy, dz, dwr, rr);
-      }
+      within_pairs(jlist, jnum, xa, xi, yi, zi, kc, pair);    // LAMMPS's lists: the distance test per entry
     }
     drho[i] += drhoi;
     fa[3 * i] += fxi;

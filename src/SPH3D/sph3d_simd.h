@@ -74,6 +74,23 @@ typedef int (*SupportGeometryFn)(const int *jlist, int jnum, const double *xa, d
                                  double *rr);
 SupportGeometryFn support_geometry(int path);
 
+/* every entry of a LAMMPS list within the support, in the list's order, as
+   pair(j, dx, dy, dz, W'(r)/r, r^2/(r^2+eta^2)) (the entries carry LAMMPS's special bits: masked) */
+template <class PairFn>
+static inline void within_pairs(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
+                                const PairConstants &kc, PairFn &&pair)
+{
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (!(rsq < kc.cut2)) continue;
+    double rr;
+    const double dwr = grad_over_r(rsq, kc, rr);
+    pair(j, dx, dy, dz, dwr, rr);
+  }
+}
+
 /* the pairs of one particle's list entries within the support, in the list's
    order, each as pair(j, dx, dy, dz, W'(r)/r): with mask (the own list's
    entries marked by the continuity loop of the step) through geometry into
@@ -89,12 +106,8 @@ static inline void support_pairs(const uint64_t *mask, ForceGeometryFn geometry,
     for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k]);
     return;
   }
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    if (rsq < kc.cut2) pair(j, dx, dy, dz, grad_over_r(rsq, kc));
-  }
+  within_pairs(jlist, jnum, xa, xi, yi, zi, kc,
+               [&](int j, double dx, double dy, double dz, double dwr, double) { pair(j, dx, dy, dz, dwr); });
 }
 
 /* one row of cells of the own list's build: the candidates k0..k1-1 of the
