@@ -10,6 +10,7 @@ Asserted at dr = 2.5 cm (21,440 particles, 2 ranks):
   level read by height probes (within 0.05 dr of a lattice's surface,
   test_probe), 3 mm = 0.12 dr in all; it stays level (tilt < 0.01 dr) and no
   fluid particle gets inside it;
+- the same with fix sph3d/verlet (fix rigid with the one-traversal step);
 - the same with the paper's Eq. (13) for the boundary densities floats higher
   (the drift wallrho extrapolate removes; docs/validation/floating): its draft
   error is larger than with extrapolate (a comparison, no tolerance to tune);
@@ -33,14 +34,22 @@ def half_density(tmp_path_factory):
     return floating.run_floating(wd, nprocs=2, fit_from=0.5, dr=DR, tend=3.0)
 
 
-def test_half_density_box_floats_at_half_its_height(half_density):
-    r = half_density
+def check_half_density(r):
     H = r["sides_m"][2]
     assert r["draft_start_m"] == pytest.approx(r["draft_archimedes_m"] - DR)    # released one layer high
     assert abs(r["fit"]["eq"] - 0.5 * H) <= 0.02 * H, r["fit"]
     assert r["fit"]["rms_residual"] < 0.1 * r["fit"]["amplitude"]    # the heave is a damped oscillation
     assert r["tilt_max_m"] < 0.01 * DR
     assert r["fluid_inside_max"] == 0
+
+
+def test_half_density_box_floats_with_verlet(tmp_path):
+    # fix rigid with fix sph3d/verlet's step: the same targets
+    check_half_density(floating.run_floating(tmp_path, nprocs=2, fit_from=0.5, dr=DR, tend=3.0, integrator="verlet"))
+
+
+def test_half_density_box_floats_at_half_its_height(half_density):
+    check_half_density(half_density)
 
 
 def test_eq13_boundary_densities_float_higher(tmp_path, half_density):
