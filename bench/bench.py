@@ -74,13 +74,18 @@ def window(code, st, wd, steps, nprocs=1, balance="none", **extra):
 def part_throughput(cfg, work, out):
     res = {"what": "SPH3D on the dam-break deck's physics, a window from t = %g s (flow under way), "
                    "adaptive time step, no output; 2 ranks with weighted rcb balancing (the production set-up) "
-                   "and 1 rank" % cfg["state_t"], "runs": {}}
+                   "and 1 rank; each with fix sph3d/euler and with fix sph3d/verlet ('... verlet')" % cfg["state_t"],
+           "runs": {}}
     for name in cfg["resolutions"]:
         st = state(cfg, work, name)
         steps = cfg["window_steps"][name]
         runs = {}
+        # fix sph3d/euler ("2 ranks rcb", "1 rank") and fix sph3d/verlet (the same with " verlet"), interleaved
         for label, nprocs, bal in (("2 ranks rcb", 2, "rcb"), ("1 rank", 1, "none")):
-            runs[label] = window("sph3d", st, work / ("throughput_%s_%d" % (name, nprocs)), steps, nprocs, bal)
+            for integ in ("euler", "verlet"):
+                key = label + ("" if integ == "euler" else " verlet")
+                runs[key] = window("sph3d", st, work / ("throughput_%s_%d_%s" % (name, nprocs, integ)), steps,
+                                   nprocs, bal, integrator=integ)
         res["runs"][name] = {"dr": st["dr"], "particles": st["particles"], "fluid": st["fluid"], "windows": runs}
     res = write(out, "throughput", res)
     p = plt()

@@ -331,17 +331,21 @@ def t_dambreak_integrators(rec):
 
 def t_bench_throughput(rec):
     rows = []
-    for k in ("bench_throughput", "bench_throughput_xeon"):
+    for k in ("bench_throughput_verlet", "bench_throughput", "bench_throughput_xeon"):
         t = rec[k]
         for size, r in t["runs"].items():
-            w1, w2 = r["windows"]["1 rank"], r["windows"]["2 ranks rcb"]
-            rows.append([host(t), "%s (δr %.4g m, %s particles)" % (size, r["dr"], "{:,}".format(r["particles"])),
-                         f(w1["step_ms"], "%.1f ms"), f(w2["step_ms"], "%.1f ms"),
-                         f(w1["step_ms"] / w2["step_ms"], "%.2f×"), "%.3g" % w1["pips_per_core"],
-                         w1.get("simd_path", "?")])
-    return table(["measured", "window", "1 rank", "2 ranks (weighted rcb)", "2 over 1",
+            for integ, suffix in (("Euler", ""), ("Verlet", " verlet")):
+                if "1 rank" + suffix not in r["windows"]:
+                    continue
+                w1, w2 = r["windows"]["1 rank" + suffix], r["windows"]["2 ranks rcb" + suffix]
+                rows.append([host(t), "%s (δr %.4g m, %s particles)" % (size, r["dr"], "{:,}".format(r["particles"])),
+                             integ, f(w1["step_ms"], "%.1f ms"), f(w2["step_ms"], "%.1f ms"),
+                             f(w1["step_ms"] / w2["step_ms"], "%.2f×"), "%.3g" % w1["pips_per_core"],
+                             w1.get("simd_path", "?")])
+    return table(["measured", "window", "integrator", "1 rank", "2 ranks (weighted rcb)", "2 over 1",
                   "interactions per s and core, 1 rank", "path"], rows) + \
-        "\n\n*From `docs/%s`, `docs/%s`.*" % (rec.name("bench_throughput"), rec.name("bench_throughput_xeon"))
+        "\n\n*From %s.*" % ", ".join("`docs/%s`" % rec.name(k) for k in ("bench_throughput_verlet", "bench_throughput",
+                                                                       "bench_throughput_xeon"))
 
 
 def t_bench_memory(rec):
