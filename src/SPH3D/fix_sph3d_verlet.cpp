@@ -14,11 +14,11 @@
        u^{n+1}   = u^{n+1/2} + dt/2 f^{n+1}/m
        rho^{n+1} = rho^n + dt/2 (drho^n + drho^{n+1}), floors
 
-   LAMMPS's fix sph integrates rho and u in this way (its predicted velocity
-   "vest"); DualSPHysics's Verlet and symplectic schemes are of the same
-   family. With rho* and u* the rates of a step are those of its end, so the
-   pair needs no second pass over the pairs for Eq. (7) before the forces
-   (fix sph3d/euler's order). Boundary particles keep the position and
+   LAMMPS's fix sph integrates rho and u in this way (the same predicted
+   velocity, its "vest"), predicting rho over half a step where this fix
+   predicts it over the whole step, the step's end. With rho* and u* the rates
+   of a step are those of its end, so the pair needs no second pass over the
+   pairs for Eq. (7) before the forces (fix sph3d/euler's order). Boundary particles keep the position and
    velocity the deck gives them (fix move, fix rigid); their densities are
    integrated as the fluid's (Eq. 13). */
 #include "fix_sph3d_verlet.h"
