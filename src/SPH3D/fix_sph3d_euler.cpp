@@ -188,11 +188,7 @@ void FixSPH3DEuler::initial_integrate(int /*vflag*/)
       x[i][1] += dtl * v[i][1];
       x[i][2] += dtl * v[i][2];
     }
-    // guards: one sum (non-finite if any term is) and six comparisons
-    if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + rho[i]) ||
-        x[i][0] < lo[0] || x[i][0] > hi[0] || x[i][1] < lo[1] || x[i][1] > hi[1] || x[i][2] < lo[2] ||
-        x[i][2] > hi[2])
-      if (bad < 0) bad = i;
+    if (broken_state(x[i], v[i], rho[i], lo, hi) && bad < 0) bad = i;    // the guards
   }
   if (bad >= 0) broken(bad);
 }

@@ -6,6 +6,8 @@
 
 #include "fix.h"
 
+#include <cmath>
+
 namespace LAMMPS_NS {
 
 class FixSPH3DEuler : public Fix {
@@ -27,6 +29,12 @@ class FixSPH3DEuler : public Fix {
   bigint ext_step;
   int one_traversal;     // 0: Eq. (7) in pre_force (this fix); 1: the pair's rates with its forces (sph3d/verlet)
   void box_faces(double *lo, double *hi) const;    // the fixed faces' bounds (+-inf where not fixed)
+  // the guard of one fluid particle after its move: one sum (non-finite if any term is), six comparisons
+  static bool broken_state(const double *x, const double *v, double rho, const double *lo, const double *hi)
+  {
+    return !std::isfinite(x[0] + x[1] + x[2] + v[0] + v[1] + v[2] + rho) || x[0] < lo[0] || x[0] > hi[0] ||
+        x[1] < lo[1] || x[1] > hi[1] || x[2] < lo[2] || x[2] > hi[2];
+  }
   void broken(int i);    // error->one: ends the run
 };
 

@@ -122,10 +122,7 @@ void FixSPH3DVerlet::initial_integrate(int /*vflag*/)
       x[i][k] += dtl * s[k];       // r^{n+1}
       v[i][k] = s[k] + a;          // u*
     }
-    if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + rho[i]) ||
-        x[i][0] < lo[0] || x[i][0] > hi[0] || x[i][1] < lo[1] || x[i][1] > hi[1] || x[i][2] < lo[2] ||
-        x[i][2] > hi[2])
-      if (bad < 0) bad = i;
+    if (broken_state(x[i], v[i], rho[i], lo, hi) && bad < 0) bad = i;    // fix sph3d/euler's guards
   }
   if (bad >= 0) broken(bad);
   double unused[2] = {-HUGE_VAL, HUGE_VAL};
