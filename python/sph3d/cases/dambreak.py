@@ -113,6 +113,31 @@ def hanging_counts(path, dr, wx0=1.992, Lx=3.22, Ly=1.0):
     return out
 
 
+def rest_potential(volume, rho0=1000.0, g=9.81, Lx=3.22, Ly=1.0, box=(0.161, 0.403, 0.161)):
+    """The potential energy (J) of the water at rest, a level layer over the tank's floor
+    around the box (x length, y width, height), for the given volume (m^3)."""
+    bx, by, bz = box
+    foot = bx * by
+    d = (volume + foot * bz) / (Lx * Ly) if volume > (Lx * Ly - foot) * bz else volume / (Lx * Ly - foot)
+    inside = foot * min(d, bz) ** 2 / 2
+    return rho0 * g * (Lx * Ly * d * d / 2 - inside)
+
+
+def energy_figures(path, volume):
+    """The fluid's energy budget from OUT.energy (time, kinetic, potential, elastic; J):
+    E = K + P + elastic against its start, as a fraction of the energy the collapse can
+    release (the start's potential energy less the level layer's at rest), every 0.5 s
+    (the series every 0.01 s stays in the file)."""
+    _, en = analysis.read_ave_time(path)
+    t, k, pot, el = en[:, 0], en[:, 1], en[:, 2], en[:, 3]
+    e = k + pot + el
+    avail = pot[0] + el[0] - rest_potential(volume)
+    marks = [0.5 * i for i in range(1, 13) if 0.5 * i <= t[-1] + 1e-9]
+    lost = {"%.1f" % m: float((e[0] - np.interp(m, t, e)) / avail) for m in marks}
+    return {"available_J": float(avail), "start_J": float(e[0]), "removed_fraction": lost,
+            "kinetic_max_fraction": float(k.max() / avail)}
+
+
 def validate_dambreak(size, workdir, nprocs=2, extra=None):
     cfg = DAMBREAK_SIZES[size]
     wd = Path(workdir) / ("dambreak_%s" % size)
@@ -155,6 +180,8 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
                 out[name]["mean_1_2.5_error"] = out[name]["mean_1_2.5"] / meas["mean_1_2.5"] - 1.0
         else:
             out[name]["measured"] = None
+    if (wd / "dambreak.energy").exists():
+        out["energy"] = energy_figures(wd / "dambreak.energy", out["fluid_volume"])
     hang = hanging_counts(wd / "dambreak.fluid.dump", dr) if (wd / "dambreak.fluid.dump").exists() else []
     out["checks"] = {"fluid_count_min": int(chk[:, 1].min()), "fluid_count_max": int(chk[:, 1].max()),
                      "inside_walls_max": int(chk[:, 2].max()), "above_roof_max": int(chk[:, 3].max()),
@@ -166,6 +193,7 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
                      "nan": bool(not np.all(np.isfinite(hts[:, 1:])) or not np.all(np.isfinite(prs[:, 1:])))}
     out["files"] = {"heights": str(wd / "dambreak.heights"), "heights_top": str(wd / "dambreak.heights_top"),
                     "pressures": str(wd / "dambreak.pressures"), "checks": str(wd / "dambreak.checks"),
+                    "energy": str(wd / "dambreak.energy"),
                     "fluid_dump": str(wd / "dambreak.fluid.dump"), "log": res["log"],
                     "snapshots": sorted(str(p) for p in wd.glob("snap_*.png"))}
     out["_series"] = probe_series(hts, htop, prs)    # for the plot; write_json leaves it out of the summary

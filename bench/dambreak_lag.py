@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Where does the return wave's lag come from? The MARIN dam break run several
+times with round-off-sized differences only (the run-to-run spread), then with
+each candidate cause changed alone (the numerical sound speed, h/dr, the
+integrator, inviscid, free-slip walls), each against the spread. Every run
+records the fluid's energy budget (kinetic + potential + elastic every 0.01 s,
+in.dambreak's OUT.energy, copied beside the result).
+
+    /usr/bin/python3 bench/dambreak_lag.py [--dr 0.04] [--only NAME ...] [--out docs/validation/dambreak_lag]
+
+Writes OUT/lag_<dr>.json (every run's figures and summary; rows kept across
+invocations, so a run can be added later), OUT/lag_<dr>.md (the table: the
+spread, then each candidate's shift of the mean lag against it) and
+OUT/energy_<dr>_<run>.dat.
+"""
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT / "python"))
+sys.path.insert(0, str(HERE))
+
+from dambreak_scan import figures  # noqa: E402
+from sph3d.cases.dambreak import validate_dambreak  # noqa: E402
+from sph3d.validate import write_json  # noqa: E402
+
+# name: (the deck's -var options, ranks); every other option at the deck's defaults
+SPREAD = {
+    "default": ({}, 2),
+    "default, 1 rank": ({}, 1),
+    "jitter 1e-9 m, seed 1": ({"jitter": 1e-9, "jseed": 1}, 2),
+    "jitter 1e-9 m, seed 2": ({"jitter": 1e-9, "jseed": 2}, 2),
+}
+CANDIDATES = {
+    "c0 15": ({"c0f": 15.0}, 2),
+    "c0 20": ({"c0f": 20.0}, 2),
+    "nu 0": ({"nu": 0.0}, 2),
+    "verlet": ({"integrator": "verlet"}, 2),
+    "h 1.5 dr": ({"hdr": 1.5}, 2),
+    "h 2 dr": ({"hdr": 2.0}, 2),
+    "wall slip": ({"wall": "slip"}, 2),
+}
+LAGS = ("H2 lag", "H4 lag")
+
+
+def spread(rows):
+    """Mean, smallest and largest of each lag and RMS over the spread's runs that finished."""
+    done = [rows[n]["figures"] for n in SPREAD if n in rows and "figures" in rows[n]]
+    out = {"runs": len(done)}
+    for key in LAGS + ("H2 rms 2.5-6", "H4 rms 2.5-6", "H2 rms 0-2.5", "H4 rms 0-2.5"):
+        vals = [f[key] for f in done]
+        if vals:
+            out[key] = {"mean": sum(vals) / len(vals), "min": min(vals), "max": max(vals)}
+    return out
+
+
+def table(rows, dr):
+    sp = spread(rows)
+    cols = ["H2 lag", "H4 lag", "H2 rms 0-2.5", "H2 rms 2.5-6", "H4 rms 0-2.5", "H4 rms 2.5-6",
+            "P1 5ms peak error", "removed 6 s", "wall_s"]
+    out = ["| run (dr = %g m) | ranks | %s | H2 / H4 lag shift against the spread |" % (dr, " | ".join(cols)),
+           "|---" * (len(cols) + 3) + "|"]
+    for name, r in rows.items():
+        if "failed" in r:
+            out.append("| %s | %d | failed: %s |" % (name, r["ranks"], r["failed"]) + " |" * len(cols))
+            continue
+        f = r["figures"]
+        cells = []
+        for c in cols:
+            v = f.get(c)
+            if v is None:
+                cells.append("-")
+            elif c == "P1 5ms peak error" or c == "removed 6 s":
+                cells.append("%+.0f %%" % (100 * v) if c.startswith("P1") else "%.0f %%" % (100 * v))
+            elif c == "wall_s":
+                cells.append("%.0f" % v)
+            else:
+                cells.append("%+.3f" % v if "lag" in c else "%.3f" % v)
+        shift = "(spread)" if name in SPREAD else " / ".join(
+            "%+.3f%s" % (f[k] - sp[k]["mean"], "" if sp[k]["min"] <= f[k] <= sp[k]["max"] else " *")
+            for k in LAGS if k in sp)
+        out.append("| %s | %d | %s | %s |" % (name, r["ranks"], " | ".join(cells), shift))
+    lines = ["spread over %d runs: " % sp["runs"] + ", ".join(
+        "%s %+.3f [%+.3f, %+.3f]" % (k, sp[k]["mean"], sp[k]["min"], sp[k]["max"]) for k in LAGS if k in sp)]
+    return "\n".join(out) + "\n\n" + lines[0] + " s; * : outside the spread's range\n"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--dr", type=float, default=0.04)
+    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "dambreak_lag"))
+    ap.add_argument("--work", default=str(ROOT / "out" / "dambreak_lag"))
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    tag = ("%g" % a.dr).replace(".", "p")
+    jpath = out / ("lag_%s.json" % tag)
+    rows = json.loads(jpath.read_text()) if jpath.exists() else {}
+    for name, (opts, ranks) in {**SPREAD, **CANDIDATES}.items():
+        if (a.only and name not in a.only) or (not a.only and name in rows):
+            continue
+        slug = name.replace(" ", "_").replace(",", "").replace(".", "p")
+        extra = dict(opts, dr=a.dr, snapshots="no")
+        t0 = time.time()
+        try:
+            res = validate_dambreak("default", Path(a.work) / tag / slug, nprocs=ranks, extra=extra)
+            res.pop("_series", None)
+            f = figures(res)
+            f["removed 6 s"] = res["energy"]["removed_fraction"].get("6.0")
+            rows[name] = {"options": extra, "ranks": ranks, "figures": f, "summary": res}
+            shutil.copyfile(res["files"]["energy"], out / ("energy_%s_%s.dat" % (tag, slug)))
+        except RuntimeError as e:
+            err = [l for l in str(e).splitlines() if "ERROR" in l] or str(e).splitlines()[-1:]
+            rows[name] = {"options": extra, "ranks": ranks, "failed": err[0].strip()[:200], "wall_s": time.time() - t0}
+        print(name, json.dumps(rows[name].get("figures", rows[name].get("failed"))), flush=True)
+        write_json(rows, jpath)
+        (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
+    (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
+
+
+if __name__ == "__main__":
+    main()
