@@ -11,7 +11,10 @@
   (integration by parts). On the lattice at h/dr = 1.2 S/3 differs from 1 by
   its lattice error only, and the virial must equal that to 1e-10; with
   mass = rho0 dr^3 the factor (rho0/rho)^2 is the particles' volume m/rho
-  against the lattice cell's."""
+  against the lattice cell's.
+- With newton on the global virial is LAMMPS's F.r sum (init_style), so it
+  holds every force the pair puts in f, the transport term's too; the same
+  holds per pair on the ordered list (a free cluster, both summations)."""
 
 import itertools
 
@@ -78,3 +81,47 @@ run 0
         S / 3, p, virial_pressure(L), want))
     assert abs(S / 3.0 - 1.0) < 0.05            # the lattice sum is near its continuum value
     assert virial_pressure(L) == pytest.approx(want, rel=1e-10)
+
+
+@pytest.mark.parametrize("summation", ["fast", "ordered"])
+def test_virial_holds_every_force_of_the_pair(lammps_instance, summation):
+    """A free stirred cluster with the transport velocity on (its term is a pair force along u, not
+    central): after a few steps the virial pressure equals sum_i x_i . f_i / (3 V) over the forces
+    LAMMPS holds (no other fix adds any; no periodic images, so the sum is the pairs' r_ij . f_ij).
+    With summation ordered the virial is tallied per pair: before the transport term was tallied
+    there too, the ordered case failed here (the term was in f but not in the virial); with newton on
+    LAMMPS's F.r sum takes every force in f. Tolerance 1e-10 of sum |x . f|: summation order only."""
+    L = lammps_instance
+    dr, h, side = 0.01, 0.012, 0.06
+    L.commands_string(f"""
+units si
+atom_style sph3d
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -0.2 0.2 -0.2 0.2 -0.2 0.2 units box
+create_box 1 box
+lattice sc {dr} origin 0.5 0.5 0.5
+region cube block 0 {side} 0 {side} 0 {side} units box
+create_atoms 1 region cube
+mass 1 {1000.0 * dr ** 3}
+set group all sph/rho 1003.0
+velocity all create 1.0 4411 dist gaussian loop geom
+displace_atoms all random {0.2 * dr} {0.2 * dr} {0.2 * dr} 8121 units box
+pair_style sph3d {h} transport 2000 summation {summation}
+pair_coeff 1 1 fluid 1000.0 10.0 7 1.0e-4
+neighbor {0.3 * h} bin
+fix 1 all sph3d/euler
+timestep {0.4 * h / 10.0}
+compute pv all pressure NULL virial
+thermo_style custom step c_pv
+thermo 5
+run 5
+""")
+    n = L.get_natoms()
+    x = np.array(L.numpy.extract_atom("x")[:n])
+    f = np.array(L.numpy.extract_atom("f")[:n])
+    want = np.sum(x * f) / (3.0 * BOX)
+    got = virial_pressure(L)
+    scale = np.sum(np.abs(x * f)) / (3.0 * BOX)
+    assert abs(got - want) <= 1e-10 * scale, (got, want, scale)

@@ -31,7 +31,7 @@ PairSPH3D::PairSPH3D(LAMMPS *lmp) :
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
-  no_virial_fdotr_compute = 1;    // the virial is tallied per pair (ev_tally)
+  no_virial_fdotr_compute = 1;    // set by init_style: F.r on newton-on lists, else per pair (ev_tally)
   comm_forward = 3;               // rho; or transport's u~ - u
   comm_reverse = 3;               // drho; or the three sums of wallrho extrapolate
   // compute pair sph3d: pairs within the support in the last force computation,

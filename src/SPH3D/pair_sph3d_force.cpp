@@ -95,6 +95,7 @@ void PairSPH3D::compute(int eflag, int vflag)
     for (int ii = 0; ii < L.inum; ii++) entries += L.numneigh[L.ilist[ii]];
     entries_at = neighbor->ncalls;
   }
+  if (vflag_fdotr) virial_fdotr_compute();    // every force of the pair is in f now (init_style)
   pvector[0] = (double) npairs;
   pvector[1] = (double) entries;
   pvector[2] = (double) half.builds;
@@ -110,8 +111,9 @@ void PairSPH3D::compute(int eflag, int vflag)
 void PairSPH3D::force_terms()
 {
 
-  // the loops that exist: [list mode][evflag][viscosity][terms: bit 0 artificial viscosity, bit 1
-  // wallpull no] (a scene without a term does not pay for it)
+  // the loops that exist: [list mode][per-pair virial][viscosity][terms: bit 0 artificial viscosity,
+  // bit 1 wallpull no] (a scene without a term does not pay for it). The pair's energy is not
+  // defined (0): only a per-pair virial (newton off, ordered, per atom) needs the tally.
   typedef void (PairSPH3D::*Loop)(const PairList &);
 #define SPH3D_TERMS(LIST, EV, VISC)                                                                        \
   &PairSPH3D::force_loop<LIST, EV, VISC, 0>, &PairSPH3D::force_loop<LIST, EV, VISC, 1>,                    \
@@ -129,7 +131,7 @@ void PairSPH3D::force_terms()
   const int mode = list_mode();
   if (mode == FULL_ORDERED) sort_neighbors();
   npairs = npips = 0;
-  (this->*loops[mode][evflag ? 1 : 0][4 * visc + av])(lists());
+  (this->*loops[mode][vflag_either ? 1 : 0][4 * visc + av])(lists());
   if (transport_on()) transport_terms(lists(), mode);    // pair_sph3d_transport.cpp
 }
 

@@ -39,7 +39,7 @@ void PairSPH3D::rates_and_forces()
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; i++) ddk[i] = eos[atom->type[i]].rho_over_c2(atom->rho[i]);
   }
-  // [list: newton off, newton on (LAMMPS's or the own list), ordered][evflag][viscosity][terms][diffusion]
+  // [list: newton off, newton on (LAMMPS's or the own list), ordered][per-pair virial (force_terms)][viscosity][terms][diffusion]
   typedef void (PairSPH3D::*Loop)(const PairList &);
 #define SPH3D_DD(LIST, EV, VISC, AV)                                                                         \
   &PairSPH3D::fused_loop<LIST, EV, VISC, AV, DD_NONE>, &PairSPH3D::fused_loop<LIST, EV, VISC, AV, DD_MOLTENI>, \
@@ -60,7 +60,7 @@ void PairSPH3D::rates_and_forces()
   const int mode = par.ordered ? FULL_ORDERED : force->newton_pair ? HALF_NEWTON_ON : HALF_NEWTON_OFF;
   if (mode == FULL_ORDERED) sort_neighbors();
   npairs = npips = 0;
-  (this->*loops[mode][evflag ? 1 : 0][12 * visc + 3 * av + dd])(lists());
+  (this->*loops[mode][vflag_either ? 1 : 0][12 * visc + 3 * av + dd])(lists());
   if (mode == HALF_NEWTON_ON) comm->reverse_comm_pair(this);    // drho of ghosts (reverse_stage 0)
 }
 

@@ -85,6 +85,10 @@ void PairSPH3D::init_style()
   if (par.ddiff > 0.0 && modify->find_fix_by_style("^sph3d/dt") < 0) check_ddiff_step(update->dt, "timestep");
   warned_integrator = 0;
   own_list = !par.ordered && force->newton_pair && !foreign_exclusions();
+  // the global virial: LAMMPS's F.r sum over owned and ghost particles wherever every pair force
+  // reaches both particles (newton on, a half list: it then holds every force the pair adds, the
+  // transport term's too); per pair (ev_tally) on the ordered full list, whose ghosts get no force
+  no_virial_fdotr_compute = par.ordered ? 1 : 0;
   half.simd = simd_path;
   if (comm->me == 0 && !said_simd)    // once: the vector path (compute pair sph3d [6] gives it too)
     utils::logmesg(lmp, "pair_style sph3d: the hot loops on the {} path (this CPU's widest: {})\n",

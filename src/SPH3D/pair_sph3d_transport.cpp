@@ -109,6 +109,7 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
   double *const fb = tforce.data();
   const bool full = (mode == FULL_ORDERED);
   const bool third = (mode == HALF_NEWTON_ON || mode == OWN_SUPPORT);
+  const bool tally = vflag_either;
 
   // OWN_SUPPORT: the entries continuity() found within the support, with r_ab and W'(r)/r from the
   // force loop's geometry (sph3d_simd.cpp; its buffers, sized by the force loop of this step)
@@ -140,6 +141,11 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
       fb[3 * i] += fpb * dx;
       fb[3 * i + 1] += fpb * dy;
       fb[3 * i + 2] += fpb * dz;
+      // its virial: per pair where LAMMPS's F.r sum does not take it (init_style)
+      if (tally) {
+        if (full) ev_tally_xyz_full(i, 0.0, 0.0, tx, ty, tz, dx, dy, dz);
+        else ev_tally_xyz(i, j, nlocal, third, 0.0, 0.0, tx, ty, tz, dx, dy, dz);
+      }
       if (!full && (third || j < nlocal)) {
         fa[3 * j] -= tx;
         fa[3 * j + 1] -= ty;
