@@ -85,15 +85,16 @@ def synthetic_frames(rprof, dr, span, seed, profile=None, hmin=0.0):
     least hmin (m)."""
     from sph3d import geometry as g
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     rng = np.random.default_rng(seed)
     rows = []
-    for s in hl.STATIONS:
-        zw = float(g.hill_floor(s * hl.H))
+    for s in hf.STATIONS:
+        zw = float(g.hill_floor(s * hf.H))
         n = 4000
         rr = rprof[rprof[:, 0] == s]                      # within the reference's heights
-        hz = rng.uniform(max(rr[0, 1] * hl.H, hmin), rr[-1, 1] * hl.H, n)
-        x = s * hl.H + rng.uniform(-0.9 * dr, 0.9 * dr, n)
-        u = (hl.reference_at(rprof, s, hz / hl.H) if profile is None else profile(s, hz / hl.H)) * hl.UB
+        hz = rng.uniform(max(rr[0, 1] * hf.H, hmin), rr[-1, 1] * hf.H, n)
+        x = s * hf.H + rng.uniform(-0.9 * dr, 0.9 * dr, n)
+        u = (hf.reference_at(rprof, s, hz / hf.H) if profile is None else profile(s, hz / hf.H)) * hf.UB
         f = g.hill_floor(np.mod(x, g.HILL_L))
         z = f + hz * (g.HILL_TOP - f) / (g.HILL_TOP - zw)
         rows.append(np.c_[np.zeros(n), np.mod(x, g.HILL_L), rng.uniform(0, span, n), z, u, np.zeros(n)])
@@ -104,19 +105,20 @@ def synthetic_frames(rprof, dr, span, seed, profile=None, hmin=0.0):
 
 def test_station_error_is_taken_at_each_particles_height():
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     _, rprof = hl.reference()
     dr, span = 0.002, 0.008
-    prof = hl.station_profiles(synthetic_frames(rprof, dr, span, 1), dr, span, rprof)
-    for s in hl.STATIONS:
+    prof = hf.station_profiles(synthetic_frames(rprof, dr, span, 1), dr, span, rprof)
+    for s in hf.STATIONS:
         r = prof[s]["resid"]
         assert np.all(np.abs(r[np.isfinite(r)]) < 1e-12), s
     # against the bins' centres the same particles would read an error: the check can fail
     p = prof[0.05]
-    centre = (p["bin"] + 0.5) * dr / hl.H
-    assert np.nanmax(np.abs(p["u"] - hl.reference_at(rprof, 0.05, centre))) > 0.01
+    centre = (p["bin"] + 0.5) * dr / hf.H
+    assert np.nanmax(np.abs(p["u"] - hf.reference_at(rprof, 0.05, centre))) > 0.01
     # two halves with their particles at other heights: no change
-    other = hl.station_profiles(synthetic_frames(rprof, dr, span, 2), dr, span, rprof)
-    assert max(c[0] for c in hl.profile_change(prof, other).values()) < 1e-12
+    other = hf.station_profiles(synthetic_frames(rprof, dr, span, 2), dr, span, rprof)
+    assert max(c[0] for c in hf.profile_change(prof, other).values()) < 1e-12
 
 
 def test_station_heights_follow_the_floor_under_each_particle():
@@ -133,17 +135,18 @@ def test_station_heights_follow_the_floor_under_each_particle():
     Flat stations: the two heights are the same."""
     from sph3d import geometry as g
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     _, rprof = hl.reference()
     dr, span = 0.002, 0.008
     frames = synthetic_frames(rprof, dr, span, 4, hmin=dr)
-    prof = hl.station_profiles(frames, dr, span, rprof)
+    prof = hf.station_profiles(frames, dr, span, rprof)
     a = frames[0][1]
-    for s in hl.STATIONS:
-        zw = float(g.hill_floor(s * hl.H))
+    for s in hf.STATIONS:
+        zw = float(g.hill_floor(s * hf.H))
         nb = int(np.ceil((g.HILL_TOP - zw) / dr))
-        m, hgt, k = hl.station_bins(a, s * hl.H, zw, nb, dr)
+        m, hgt, k = hf.station_bins(a, s * hf.H, zw, nb, dr)
         plain = a[m, 3] - zw                       # from the station's floor
-        res = a[m, 4] / hl.UB - hl.reference_at(rprof, s, plain / hl.H)
+        res = a[m, 4] / hf.UB - hf.reference_at(rprof, s, plain / hf.H)
         first = (plain < dr) & np.isfinite(res)
         r = prof[s]["resid"]
         assert np.all(np.abs(r[np.isfinite(r)]) < 1e-12), s
@@ -156,14 +159,15 @@ def test_station_heights_follow_the_floor_under_each_particle():
 def test_roof_noslip_reads_the_plane_of_a_linear_profile():
     from sph3d import geometry as g
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     _, rprof = hl.reference()
     dr, span = 0.002, 0.008
 
     def slipping(s, hz):    # u/U_b = 0.07 (d/dr + 0.5), d the distance below the roof
-        gap = (g.HILL_TOP - float(g.hill_floor(s * hl.H))) / hl.H
-        return 0.07 * ((gap - hz) * hl.H / dr + 0.5)
-    prof = hl.station_profiles(synthetic_frames(rprof, dr, span, 3, slipping), dr, span)
-    assert abs(hl.roof_noslip(prof, dr) - 0.5) < 0.02
+        gap = (g.HILL_TOP - float(g.hill_floor(s * hf.H))) / hf.H
+        return 0.07 * ((gap - hz) * hf.H / dr + 0.5)
+    prof = hf.station_profiles(synthetic_frames(rprof, dr, span, 3, slipping), dr, span)
+    assert abs(hf.roof_noslip(prof, dr) - 0.5) < 0.02
 
 
 def test_floor_layers_extrapolate_a_straight_zero_line_to_the_wall():
@@ -180,21 +184,22 @@ def test_floor_layers_extrapolate_a_straight_zero_line_to_the_wall():
     can fail."""
     from sph3d import geometry as g
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     dr = 0.002
-    xs, xr = 3.0 * hl.H, 6.0 * hl.H
+    xs, xr = 3.0 * hf.H, 6.0 * hf.H
     rng = np.random.default_rng(7)
     n = 100000
-    x = rng.uniform(2.2 * hl.H, 6.8 * hl.H, n)
+    x = rng.uniform(2.2 * hf.H, 6.8 * hf.H, n)
     d = rng.uniform(0.0, 2.5 * dr, n)
-    assert np.all(g.hill_floor(np.r_[2.2, 6.8] * hl.H) == 0.0)
-    u = np.where(x < 4.5 * hl.H, (xs + 2.0 * d) - x, x - (xr - 3.0 * d)) * 1e-2
+    assert np.all(g.hill_floor(np.r_[2.2, 6.8] * hf.H) == 0.0)
+    u = np.where(x < 4.5 * hf.H, (xs + 2.0 * d) - x, x - (xr - 3.0 * d)) * 1e-2
     a = np.c_[np.arange(1, n + 1), x, np.zeros(n), d, u, np.zeros(n)]
-    (s1, r1, _, d1), (s2, r2, _, d2) = hl.floor_layers([(0, a)], dr)
+    (s1, r1, _, d1), (s2, r2, _, d2) = hf.floor_layers([(0, a)], dr)
     assert abs(d1 - 0.75 * dr) < 0.01 * dr and abs(d2 - 2.0 * dr) < 0.01 * dr
-    assert abs(s1 - (xs + 2.0 * d1) / hl.H) < 0.01 and abs(r2 - (xr - 3.0 * d2) / hl.H) < 0.01
-    assert abs(hl.extrapolate_to_wall([(d1, s1), (d2, s2)]) - xs / hl.H) < 0.01
-    assert abs(hl.extrapolate_to_wall([(d1, r1), (d2, r2)]) - xr / hl.H) < 0.01
-    assert abs(s1 - xs / hl.H) > 0.1
+    assert abs(s1 - (xs + 2.0 * d1) / hf.H) < 0.01 and abs(r2 - (xr - 3.0 * d2) / hf.H) < 0.01
+    assert abs(hf.extrapolate_to_wall([(d1, s1), (d2, s2)]) - xs / hf.H) < 0.01
+    assert abs(hf.extrapolate_to_wall([(d1, r1), (d2, r2)]) - xr / hf.H) < 0.01
+    assert abs(s1 - xs / hf.H) > 0.1
 
 
 def test_wall_extrapolation_on_the_reference_reads_its_wall_values():
@@ -209,14 +214,15 @@ def test_wall_extrapolation_on_the_reference_reads_its_wall_values():
     the reattachment 0.12 H late, docs/validation), so this fails where the
     bands sit too high. A band alone reads worse: the check can fail."""
     from sph3d.cases import hill as hl
+    from sph3d.cases import hill_fields as hf
     ref, _ = hl.reference()
     for dr, bands in itertools.product((1.0e-3, 1.5e-3, 2.0e-3, 2.52e-3), ((1.05, 2.05), (1.11, 1.94))):
         for k, tol in ((0, 0.1 / 3), (1, 0.3 / 3)):
-            pts = [(f * dr, hl.reference_sign_change_at(ref, f * dr, k)) for f in bands]
+            pts = [(f * dr, hf.reference_sign_change_at(ref, f * dr, k)) for f in bands]
             assert None not in (pts[0][1], pts[1][1]), dr
             wall = (ref["separation_xH"], ref["reattachment_xH"])[k]
-            assert abs(hl.extrapolate_to_wall(pts) - wall) < tol, (dr, k, pts)
-            assert abs(pts[0][1] - wall) > abs(hl.extrapolate_to_wall(pts) - wall), (dr, k)
+            assert abs(hf.extrapolate_to_wall(pts) - wall) < tol, (dr, k, pts)
+            assert abs(pts[0][1] - wall) > abs(hf.extrapolate_to_wall(pts) - wall), (dr, k)
 
 
 def test_hill_quick_holds_the_flow_rate(tmp_path):
