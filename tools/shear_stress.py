@@ -33,7 +33,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from viscous_operator import kernel, read_data  # noqa: E402  (it puts python/ on the path)
+from viscous_operator import kernel  # noqa: E402  (it puts python/ on the path)
+from sph3d import data  # noqa: E402
 from sph3d.dump import frames as read_frames  # noqa: E402
 
 
@@ -118,7 +119,7 @@ def main():
     else:
         H = 0.028
         rd = Path(a.path)
-        _, masses, _ = read_data(rd / "hill.data")
+        masses = data.read(rd / "hill.data")["masses"]
         mass = [masses[1], masses[2]]
         dr = round((mass[1] / 1000.0) ** (1 / 3), 9)
         h, nu, c0 = 1.2 * dr, a.nu or 1.785e-3 * H / 50, a.c0 or 0.036

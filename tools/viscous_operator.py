@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from sph3d import data  # noqa: E402
 from sph3d.analysis import kernel_dWdr, kernel_W  # noqa: E402
 from sph3d.cases.hill import id_sorted_frames  # noqa: E402
 
@@ -39,25 +40,6 @@ from sph3d.cases.hill import id_sorted_frames  # noqa: E402
 def kernel(r, h):
     """W and W'(r)/r of the M5 kernel (support 2.5 h), src/SPH3D/sph3d_kernel.h."""
     return kernel_W(r, h), kernel_dWdr(r, h) / np.maximum(r, 1e-12 * h)
-
-
-def read_data(path):
-    """box (3x2), masses {type: m}, atoms (id type rho x y z) of an sph3d data file."""
-    lines = Path(path).read_text().splitlines()
-    box, masses, atoms, sec = [], {}, [], None
-    for l in lines:
-        t = l.split("#")[0].split()
-        if not t:
-            continue
-        if len(t) == 4 and t[2].endswith("lo"):
-            box.append((float(t[0]), float(t[1])))
-        elif t[0] in ("Masses", "Atoms", "Velocities"):
-            sec = t[0]
-        elif sec == "Masses":
-            masses[int(t[0])] = float(t[1])
-        elif sec == "Atoms":
-            atoms.append([float(v) for v in t[:6]])
-    return np.array(box), masses, np.array(atoms)
 
 
 def ratios(pos, vol, solid, box, h, K, eta=0.1, chunk=400):
@@ -124,20 +106,21 @@ def main():
     ap.add_argument("--hdr", type=float, default=1.2, help="h/dr")
     a = ap.parse_args()
     rd = Path(a.rundir)
-    box, masses, atoms = read_data(rd / "hill.data")
-    fl = atoms[:, 1] == 1
+    d = data.read(rd / "hill.data")
+    box, masses, x = d["box"], d["masses"], d["x"]
+    fl = d["type"] == 1
     dr = round((masses[2] / 1000.0) ** (1 / 3), 9)
     h = a.hdr * dr
-    solid = atoms[~fl][:, 3:6]
+    solid = x[~fl]
     vol = np.full(fl.sum(), masses[1] / 1000.0)
     print(f"dr = {dr:g} m, h = {h:g} m, K = {a.K:g}; ratios are the discrete sum over nu lap u")
-    idx, out = ratios(atoms[fl][:, 3:6], vol, solid, box, h, a.K)
-    report("the lattice read (hill.data)", atoms[fl][:, 3:6], idx, out)
+    idx, out = ratios(x[fl], vol, solid, box, h, a.K)
+    report("the lattice read (hill.data)", x[fl], idx, out)
     dump = rd / "hill.tail.dump"
     if not dump.exists():
         dump = rd / "hill.dump"
     step, f = id_sorted_frames(dump)[a.frame]
-    ids = atoms[fl][:, 0]
+    ids = d["id"][fl]
     assert np.array_equal(np.sort(ids), f[:, 0]), "the dump's fluid ids differ from the data file's"
     idx, out = ratios(f[:, 1:4], vol, solid, box, h, a.K)
     report(f"{dump.name} step {step}", f[:, 1:4], idx, out)

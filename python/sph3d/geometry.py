@@ -35,6 +35,8 @@ import math
 
 import numpy as np
 
+from . import data
+
 WALL, FICTITIOUS, FLUID = 2, 3, 1
 
 
@@ -332,26 +334,13 @@ def counts(scene):
 
 
 def write_data(path, scene, rho0=1000.0, rho=None, title="SPH3D scene"):
-    """A LAMMPS data file for atom_style sph3d (columns id type rho x y z):
-    masses rho0 x the fluid's cell volume (type 1) and rho0 dr^3 (types 2, 3),
-    densities ``rho`` (default rho0)."""
-    x, t = scene["x"], scene["type"]
-    dr = scene["dr"]
+    """A LAMMPS data file for atom_style sph3d (sph3d.data, 10 digits): masses rho0 x the
+    fluid's cell volume (type 1) and rho0 dr^3 (types 2, 3), densities ``rho`` (default rho0)."""
+    t, dr = scene["type"], scene["dr"]
     r = np.full(len(t), rho0) if rho is None else np.asarray(rho, float)
-    (xlo, xhi), (ylo, yhi), (zlo, zhi) = scene["box"]
-    lines = ["# %s (sph3d.geometry), dr = %g" % (title, dr), "",
-             "%d atoms" % len(t), "3 atom types", "",
-             "%.10g %.10g xlo xhi" % (xlo, xhi), "%.10g %.10g ylo yhi" % (ylo, yhi),
-             "%.10g %.10g zlo zhi" % (zlo, zhi), "", "Masses", ""]
     cell = scene.get("cell", (dr, dr, dr))
-    lines.append("1 %.10g" % (rho0 * cell[0] * cell[1] * cell[2]))
-    for k in (2, 3):
-        lines.append("%d %.10g" % (k, rho0 * dr ** 3))
-    lines += ["", "Atoms # sph3d", ""]
-    body = "\n".join("%d %d %.10g %.10g %.10g %.10g" % (i + 1, t[i], r[i], x[i, 0], x[i, 1], x[i, 2])
-                     for i in range(len(t)))
-    with open(path, "w") as fh:
-        fh.write("\n".join(lines) + "\n" + body + "\n")
+    masses = {1: rho0 * cell[0] * cell[1] * cell[2], 2: rho0 * dr ** 3, 3: rho0 * dr ** 3}
+    data.write(path, scene["box"], masses, t, r, scene["x"], "%s (sph3d.geometry), dr = %g" % (title, dr), digits=10)
 
 
 def hill_scene(dr, span, wall_depth=0.0, clearance=None):

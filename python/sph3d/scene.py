@@ -68,6 +68,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import data
 from .geometry import FICTITIOUS, FLUID, WALL
 from .surface import SceneError, Surface  # noqa: F401  (SceneError is part of this module's interface)
 
@@ -366,17 +367,10 @@ def hydrostatic(x, t, fluid, dr, rho0, c0, gamma, g, half=None, tank=None):
 # output
 
 def write_scene_data(path, sc, title="SPH3D scene"):
-    x, t, r = sc["x"], sc["type"], sc["rho"]
-    (xlo, xhi), (ylo, yhi), (zlo, zhi) = sc["box"]
-    lines = ["# %s (sph3d.scene), dr = %g, c0 = %.6g" % (title, sc["dr"], sc["c0"]), "",
-             "%d atoms" % len(t), "3 atom types", "",
-             "%.12g %.12g xlo xhi" % (xlo, xhi), "%.12g %.12g ylo yhi" % (ylo, yhi),
-             "%.12g %.12g zlo zhi" % (zlo, zhi), "", "Masses", "",
-             "1 %.12g" % (sc["rho0"] * sc["fluid_cell"]), "2 %.12g" % (sc["rho0"] * sc["bcell"]),
-             "3 %.12g" % (sc["rho0"] * sc["bcell"]), "", "Atoms # sph3d", ""]
-    body = "\n".join("%d %d %.12g %.12g %.12g %.12g" % (i + 1, t[i], r[i], x[i, 0], x[i, 1], x[i, 2])
-                     for i in range(len(t)))
-    Path(path).write_text("\n".join(lines) + "\n" + body + "\n")
+    """The scene's data file (sph3d.data, 12 digits)."""
+    masses = {1: sc["rho0"] * sc["fluid_cell"], 2: sc["rho0"] * sc["bcell"], 3: sc["rho0"] * sc["bcell"]}
+    data.write(path, sc["box"], masses, sc["type"], sc["rho"], sc["x"],
+               "%s (sph3d.scene), dr = %g, c0 = %.6g" % (title, sc["dr"], sc["c0"]))
 
 
 DECK = """# SPH3D deck written by `python3 -m sph3d scene` for {data}
