@@ -11,7 +11,7 @@ import numpy as np
 
 from bench_common import (DAMBREAK, H2_XY, H4_XY, H_CHANNEL, HERE, UB, finish, parse_loop, peer, plt,  # noqa: E402
                           run_lmp, write)
-from sph3d import analysis, reference  # noqa: E402
+from sph3d import analysis, lammps_log, reference  # noqa: E402
 from sph3d.run import EXAMPLES  # noqa: E402
 from sph3d.cases.dambreak import arrival_time, marin_heights, rms_window  # noqa: E402
 
@@ -162,11 +162,10 @@ def part_dambreak(cfg, work, out):
 def papercase_summary(v):
     """The figures of a validate_dambreak result (sph3d.cases.dambreak), with LAMMPS's
     own memory accounting of the run from its log."""
-    log = Path(v["files"]["log"]).read_text()
-    mem = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes", log)
+    mem = lammps_log.memory_mbytes(Path(v["files"]["log"]))
     out = {k: v[k] for k in ("size", "dr", "ranks", "tend", "wall_s", "loop_s", "steps", "particles",
                              "fluid_particles", "H2", "H4", "checks")}
-    out["lammps_memory_mbytes_per_rank_max"] = float(mem[-1][2]) if mem else None
+    out["lammps_memory_mbytes_per_rank_max"] = mem[2] if mem else None
     out["wall_minutes"] = v["wall_s"] / 60.0
     out["ms_per_step"] = 1e3 * v["loop_s"] / v["steps"]
     return out

@@ -1,6 +1,6 @@
 """The package's one runner (sph3d.run.run_deck) and one log reader
 (sph3d.lammps_log) on real lmp runs: the Run it returns, the thermo tables of
-a log with two runs, a failed deck (raised with check, returned without), a
+a log with two runs, a deck's print, the memory and wall-time lines, a failed deck (raised with check, returned without), a
 run killed at its timeout, and a deck file edited while it runs."""
 
 import threading
@@ -26,6 +26,7 @@ fix step all sph3d/euler
 timestep 1.0e-4
 thermo_style custom step time atoms
 thermo 10
+print "fluid volume $(count(all)*1e-3:%.6f) m^3, of 1.0e-3 m^3 each"
 run ${n1}
 run 30
 """
@@ -45,6 +46,14 @@ def test_run_and_log(tmp_path):
     lp = lammps_log.loop(r.log.read_text())       # the text works as well as the path
     assert (lp["steps"], lp["atoms"], lp["ranks"]) == (30, 27, 1)
     assert lp["loop_s"] > 0 and "Pair" in lp["timers"]
+    # a deck's print, LAMMPS's memory line and its total wall time (the whole process: at least the loop)
+    assert lammps_log.printed(r.log, "fluid volume ") == [0.027, 1.0e-3]
+    mem = lammps_log.memory_mbytes(r.log)
+    assert len(mem) == 3 and 0 < mem[0] <= mem[1] <= mem[2]
+    assert lammps_log.total_wall_s(r.log) >= int(lp["loop_s"])
+    assert lammps_log.atoms_read(r.log) is None     # no read_data here
+    with pytest.raises(ValueError):
+        lammps_log.printed(r.log, "no such print")
 
 
 def test_failed_deck(tmp_path):

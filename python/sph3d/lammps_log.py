@@ -8,6 +8,13 @@ from pathlib import Path
 import numpy as np
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+# the lines that change the particle count (sph3d.run's progress reads them as they come)
+CREATED = re.compile(r"\s*Created (\d+) atoms")
+READ_ATOMS = re.compile(r"^\s+(\d+) atoms$", re.M)    # read_data's "  N atoms"
+DELETED = re.compile(r"\s*Deleted \d+ atoms, new total = (\d+)")
+TOTAL_WALL = re.compile(r"Total wall time: (\d+):(\d+):(\d+)")
+MEMORY = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes")
+NUMBER = r"(?<![\w^.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"    # not the 3 of m^3 or x2
 
 
 def text(log):
@@ -104,3 +111,30 @@ def loop(log):
             "timers": timers, "thermo_cols": cols, "thermo": rows.tolist(), "per_rank": counts,
             "lammps_neighbors": int(nb[-1]) if nb else None,
             "lammps_builds": int(builds[-1]) if builds else None}
+
+
+def total_wall_s(log):
+    """LAMMPS's 'Total wall time' (the whole process, set-up included), in seconds."""
+    h, m, sec = TOTAL_WALL.findall(text(log))[-1]
+    return 3600 * int(h) + 60 * int(m) + int(sec)
+
+
+def memory_mbytes(log):
+    """The last run's 'Per MPI rank memory allocation' (min, avg, max) in Mbytes, or None."""
+    m = MEMORY.findall(text(log))
+    return tuple(float(v) for v in m[-1]) if m else None
+
+
+def atoms_read(log):
+    """The particle count of the last read_data ('  N atoms'), or None."""
+    m = READ_ATOMS.findall(text(log))
+    return int(m[-1]) if m else None
+
+
+def printed(log, prefix):
+    """The numbers of the last log line that starts with prefix (a deck's print), as floats
+    (a digit after a letter or ^ is not a number: "0.5 m^3" gives [0.5])."""
+    lines = [l for l in text(log).splitlines() if l.startswith(prefix)]
+    if not lines:
+        raise ValueError("no line starting with %r in the log" % prefix)
+    return [float(v) for v in re.findall(NUMBER, lines[-1][len(prefix):])]

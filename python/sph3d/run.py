@@ -2,7 +2,6 @@
 the package (validations, benchmarks and tests use it)."""
 
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -10,6 +9,8 @@ import sys
 import threading
 import time
 from pathlib import Path
+
+from . import lammps_log
 
 _PKG = Path(__file__).resolve().parent
 ROOT = _PKG.parent.parent
@@ -107,12 +108,12 @@ def run_deck(deck, workdir, variables=None, nprocs=1, tend=None, log="log.lammps
     try:
         for line in proc.stdout:
             out.append(line)
-            m = re.match(r"\s*Created (\d+) atoms", line)
+            m = lammps_log.CREATED.match(line)
             if m:
                 particles += int(m.group(1))
-            elif re.match(r"^\s+(\d+) atoms$", line.rstrip("\n")):    # read_data: "  N atoms"
+            elif lammps_log.READ_ATOMS.match(line.rstrip("\n")):
                 particles += int(line.split()[0])
-            m = re.match(r"\s*Deleted \d+ atoms, new total = (\d+)", line)
+            m = lammps_log.DELETED.match(line)
             if m:
                 particles = int(m.group(1))
             words = line.split()

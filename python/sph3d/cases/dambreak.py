@@ -4,7 +4,6 @@ the measured water heights H2, H4 and pressures P1, P2 (Kleefsman et al. 2005).
     /usr/bin/python3 -m sph3d validate dambreak --size quick|default|paper --json F --plot F
 """
 
-import re
 from pathlib import Path
 
 import numpy as np
@@ -159,8 +158,8 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
     lp = lammps_log.loop(res["log"])
     loop, procs, steps, natoms = lp["loop_s"], lp["ranks"], lp["steps"], lp["atoms"]
     out.update({"particles": natoms, "fluid_particles": int(chk[0, 1]), "steps": steps, "loop_s": loop})
-    m = re.search(r"fluid volume ([0-9.eE+-]+) m\^3, physical ([0-9.eE+-]+) m\^3", Path(res["log"]).read_text())
-    out["fluid_volume"], out["fluid_volume_physical"] = float(m.group(1)), float(m.group(2))
+    vol = lammps_log.printed(res["log"], "fluid volume ")    # the scene's print: "fluid volume V m^3, physical V m^3"
+    out["fluid_volume"], out["fluid_volume_physical"] = vol[0], vol[1]
     out["height_mode"] = "integral"
     out["heights_top"] = {}
     for k, name in enumerate(HEIGHT_PROBES):
