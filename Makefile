@@ -79,7 +79,7 @@ bench: build
 	$(PY) -W ignore bench/bench.py $(PARTS)
 
 bench-history: build
-	bash bench/history.sh
+	$(PY) -W ignore bench/bench.py history
 
 # make install [DESTDIR=staging]: the package, the library and the example decks with the data the
 # validations read, so that python3 -m sph3d validate|vtk work from any folder

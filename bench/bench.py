@@ -6,6 +6,9 @@
                                                    # dambreak papercase summary; hillpaper (the hill at
                                                    # the paper's size, hours: not in all)
     /usr/bin/python3 bench/bench.py all --size quick --out DIR   # the tiny run of the test suite
+    /usr/bin/python3 bench/bench.py ab --libs LIB_A LIB_B [--rounds 6 --steps 300 --side-by-side]
+                                                   # two builds on the same window (bench_ab.py)
+    /usr/bin/python3 bench/bench.py history [--commits C ...] [--repeat 2]   # make bench-history
 
 Each part writes DIR/PART.json (and a PNG where it has a plot) with the date,
 the machine (lscpu model, cores), the compiler flags and the LAMMPS version;
@@ -25,50 +28,14 @@ from pathlib import Path
 
 import numpy as np
 
-from bench_common import DAMBREAK, HERE, ROOT, SIZES, finish, header, parse_loop, peer, plt, run_lmp, state, write  # noqa: E402
+from bench_common import DAMBREAK, ROOT, SIZES, finish, header, parse_loop, peer, plt, run_lmp, state, window, write  # noqa: E402
+from bench_ab import part_ab, part_history  # noqa: E402
 from bench_accuracy import part_dambreak, part_hillpaper, part_papercase, part_poiseuille  # noqa: E402
 
 
 def part_states(cfg, work, out):
     return {res: {k: (str(v) if isinstance(v, Path) else v) for k, v in state(cfg, work, res).items()}
             for res in cfg["resolutions"]}
-
-
-# ---------------------------------------------------------------------------
-# windows of the dam break
-
-def window(code, st, wd, steps, nprocs=1, balance="none", **extra):
-    deck = HERE / ("in.window_%s" % code)
-    variables = {"data": st[code], "dr": st["dr"], "steps": steps, "balance": balance}
-    variables.update(extra)
-    log, rss, wall = run_lmp(deck, wd, variables, nprocs=nprocs)
-    r = parse_loop(log)
-    r.update({"code": code, "maxrss_kib": rss, "fluid": st["fluid"], "options": {k: str(v) for k, v in
-                                                                                 variables.items() if k != "data"}})
-    r["step_ms"] = 1e3 * r["loop_s"] / max(r["steps"], 1)
-    r["fluid_steps_per_s"] = st["fluid"] * r["steps"] / r["loop_s"] if r["loop_s"] > 0 else None
-    cols, rows = r.pop("thermo_cols"), r.pop("thermo")
-    if code == "sph3d" and cols and "c_pc[1]" in cols and rows:
-        a = np.array(rows)
-        ip, ie, ib, it = (cols.index("c_pc[%d]" % k) for k in (1, 2, 3, 4))
-        r["pairs_in_support"] = float(np.mean(a[:, ip]))
-        r["list_entries"] = float(a[-1, ie])
-        r["list_builds"] = int(a[-1, ib] - a[0, ib]) if len(a) > 1 else int(a[-1, ib])
-        r["list_build_s_per_rank"] = float(a[-1, it] - (a[0, it] if len(a) > 1 else 0.0)) / r["ranks"]
-        r["pair_interactions_per_s"] = (r["pairs_in_support"] * r["steps"] / r["loop_s"]
-                                        if r["loop_s"] > 0 else None)
-        if "c_pc[5]" in cols:    # DualSPHysics's unit of work (JDsPips): both sides of every pair, per core
-            r["pips_per_step"] = float(np.mean(a[:, cols.index("c_pc[5]")]))
-            r["pips_per_core"] = (r["pips_per_step"] * r["steps"] / r["loop_s"] / r["ranks"]
-                                  if r["loop_s"] > 0 else None)
-        r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
-        if "c_pc[6]" in cols:    # the vector path of the hot loops (sph3d_simd.h)
-            r["simd_path"] = ("portable", "avx2", "avx512")[int(round(a[-1, cols.index("c_pc[6]")]))]
-    elif rows and cols and "Time" in cols:
-        a = np.array(rows)
-        r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
-        r["list_builds"] = r["lammps_builds"]
-    return r
 
 
 def part_throughput(cfg, work, out):
@@ -345,7 +312,7 @@ def part_summary(cfg, work, out):
 PARTS = {"states": part_states, "throughput": part_throughput, "peer": part_peer, "skin": part_skin,
          "scaling": part_scaling, "memory": part_memory, "poiseuille": part_poiseuille,
          "dambreak": part_dambreak, "papercase": part_papercase, "hillpaper": part_hillpaper,
-         "summary": part_summary}
+         "summary": part_summary, "ab": part_ab, "history": part_history}
 ORDER = ["states", "peer", "throughput", "skin", "scaling", "memory", "poiseuille", "dambreak", "papercase",
          "summary"]
 
@@ -358,6 +325,12 @@ def main(argv=None):
     ap.add_argument("--work", default=str(ROOT / "out" / "bench"))
     ap.add_argument("--reuse-validation", metavar="JSON",
                     help="papercase: take the figures of a validate dambreak JSON already run instead of running it")
+    ap.add_argument("--libs", nargs=2, metavar=("LIB_A", "LIB_B"), help="ab: the two builds' libsph3d.so")
+    ap.add_argument("--rounds", type=int, default=6, help="ab: rounds (A then B, or side by side)")
+    ap.add_argument("--steps", type=int, default=300, help="ab: steps of the window")
+    ap.add_argument("--side-by-side", action="store_true", help="ab: A and B at the same moment, a rank each")
+    ap.add_argument("--commits", nargs="*", help="history: the commits (default: the pair loop's optimisations)")
+    ap.add_argument("--repeat", type=int, default=2, help="history: rounds over the commits")
     a = ap.parse_args(argv)
     cfg = SIZES[a.size]
     out, work = Path(a.out), Path(a.work) / a.size
@@ -367,6 +340,10 @@ def main(argv=None):
         print("bench: %s ..." % name, file=sys.stderr)
         if name == "papercase":
             part_papercase(cfg, work, out, reuse=a.reuse_validation)
+        elif name == "ab":
+            part_ab(cfg, work, out, a.libs, rounds=a.rounds, steps=a.steps, side_by_side=a.side_by_side)
+        elif name == "history":
+            part_history(cfg, work, out, commits=a.commits, repeat=a.repeat)
         else:
             PARTS[name](cfg, work, out)
         print("bench: %s done in %.0f s" % (name, time.time() - t0), file=sys.stderr)

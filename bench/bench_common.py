@@ -5,12 +5,14 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 
-from sph3d import lammps_log, provenance  # noqa: E402
+from sph3d import data as data_file, lammps_log, provenance  # noqa: E402
 from sph3d.run import EXAMPLES, lmp_env, run_deck  # noqa: E402
 import lammps_sph_peer as peer  # noqa: E402
 
@@ -64,28 +66,18 @@ def header():
     return h
 
 
-def run_lmp(deck, wd, variables, nprocs=1, timeout=None):
-    """Runs a deck in wd through the package's runner; returns (log text, peak
-    resident memory in KiB of the largest process, wall seconds)."""
-    r = run_deck(deck, wd, variables, nprocs=nprocs, progress=False, timeout=timeout, measure=True,
-                 env=lmp_env(extra_path=HERE))
+def run_lmp(deck, wd, variables, nprocs=1, timeout=None, library=None):
+    """Runs a deck in wd through the package's runner (with another build's
+    libsph3d.so where library names one); returns (log text, peak resident
+    memory in KiB of the largest process, wall seconds)."""
+    env = lmp_env(extra_path=HERE)
+    if library:
+        env["SPH3D_LIBRARY"] = str(library)
+    r = run_deck(deck, wd, variables, nprocs=nprocs, progress=False, timeout=timeout, measure=True, env=env)
     return Path(r.log).read_text(), r.maxrss_kib, r.wall_s
 
 
 parse_loop = lammps_log.loop    # the last run of a log: loop time, timers, thermo
-
-
-def count_types(data):
-    """Particles per type in a data file."""
-    counts, section = {}, None
-    for line in Path(data).read_text().splitlines():
-        w = line.split()
-        if w and w[0] in ("Atoms", "Velocities", "Masses"):
-            section = w[0]
-            continue
-        if section == "Atoms" and len(w) >= 6:
-            counts[int(w[1])] = counts.get(int(w[1]), 0) + 1
-    return counts
 
 
 def write(out, name, res):
@@ -132,5 +124,44 @@ def state(cfg, work, res):
                                         "state": data.name, "out": "state"}, nprocs=2)
         peer.convert_data(data, pdata)
         stamp.write_text(json.dumps(want))
-    counts = count_types(data)
-    return {"dr": dr, "sph3d": data, "peer": pdata, "particles": sum(counts.values()), "fluid": counts.get(1, 0)}
+    types = data_file.read(data)["type"]
+    return {"dr": dr, "sph3d": data, "peer": pdata, "particles": len(types), "fluid": int((types == 1).sum())}
+
+
+# ---------------------------------------------------------------------------
+# windows of the dam break
+
+def window(code, st, wd, steps, nprocs=1, balance="none", library=None, **extra):
+    """A window of the dam break (bench/in.window_CODE from the state st) with its
+    loop's figures; library: another build's libsph3d.so (bench_ab)."""
+    deck = HERE / ("in.window_%s" % code)
+    variables = {"data": st[code], "dr": st["dr"], "steps": steps, "balance": balance}
+    variables.update(extra)
+    log, rss, wall = run_lmp(deck, wd, variables, nprocs=nprocs, library=library)
+    r = parse_loop(log)
+    r.update({"code": code, "maxrss_kib": rss, "fluid": st["fluid"], "options": {k: str(v) for k, v in
+                                                                                 variables.items() if k != "data"}})
+    r["step_ms"] = 1e3 * r["loop_s"] / max(r["steps"], 1)
+    r["fluid_steps_per_s"] = st["fluid"] * r["steps"] / r["loop_s"] if r["loop_s"] > 0 else None
+    cols, rows = r.pop("thermo_cols"), r.pop("thermo")
+    if code == "sph3d" and cols and "c_pc[1]" in cols and rows:
+        a = np.array(rows)
+        ip, ie, ib, it = (cols.index("c_pc[%d]" % k) for k in (1, 2, 3, 4))
+        r["pairs_in_support"] = float(np.mean(a[:, ip]))
+        r["list_entries"] = float(a[-1, ie])
+        r["list_builds"] = int(a[-1, ib] - a[0, ib]) if len(a) > 1 else int(a[-1, ib])
+        r["list_build_s_per_rank"] = float(a[-1, it] - (a[0, it] if len(a) > 1 else 0.0)) / r["ranks"]
+        r["pair_interactions_per_s"] = (r["pairs_in_support"] * r["steps"] / r["loop_s"]
+                                        if r["loop_s"] > 0 else None)
+        if "c_pc[5]" in cols:    # DualSPHysics's unit of work (JDsPips): both sides of every pair, per core
+            r["pips_per_step"] = float(np.mean(a[:, cols.index("c_pc[5]")]))
+            r["pips_per_core"] = (r["pips_per_step"] * r["steps"] / r["loop_s"] / r["ranks"]
+                                  if r["loop_s"] > 0 else None)
+        r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
+        if "c_pc[6]" in cols:    # the vector path of the hot loops (sph3d_simd.h)
+            r["simd_path"] = ("portable", "avx2", "avx512")[int(round(a[-1, cols.index("c_pc[6]")]))]
+    elif rows and cols and "Time" in cols:
+        a = np.array(rows)
+        r["time_physical"] = float(a[-1, cols.index("Time")] - a[0, cols.index("Time")])
+        r["list_builds"] = r["lammps_builds"]
+    return r

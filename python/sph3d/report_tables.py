@@ -401,7 +401,7 @@ def t_bench_error(rec):
 def t_bench_history(rec):
     h = rec["bench_history"]
     by = {}
-    for r in h:
+    for r in (h["runs"] if isinstance(h, dict) else h):    # bench.py history writes {"runs": [...]}
         by.setdefault(r["commit"], []).append(r["loop_s"])
     first = min(next(iter(by.values())))
     rows = [[c, " / ".join("%.2f" % x for x in v), f(min(v), "%.2f"), f(first / min(v), "%.2f×")] for c, v in by.items()]
