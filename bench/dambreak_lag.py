@@ -7,6 +7,8 @@ records the fluid's energy budget (kinetic + potential + elastic every 0.01 s,
 in.dambreak's OUT.energy, copied beside the result).
 
     /usr/bin/python3 bench/dambreak_lag.py [--dr 0.04] [--only NAME ...] [--out docs/validation/dambreak_lag]
+    /usr/bin/python3 bench/dambreak_lag.py --reanalyse [--dr 0.04]   (the figures again from the runs'
+        folders under --work, each run's time kept)
 
 Writes OUT/lag_<dr>.json (every run's figures and summary; rows kept across
 invocations, so a run can be added later), OUT/lag_<dr>.md (the table: the
@@ -27,7 +29,7 @@ sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 
 from dambreak_scan import figures  # noqa: E402
-from sph3d.cases.dambreak import validate_dambreak  # noqa: E402
+from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
 # name: (the deck's -var options, ranks); every other option at the deck's defaults
@@ -49,6 +51,16 @@ CANDIDATES = {
 LAGS = ("H2 lag", "H4 lag")
 
 
+def slug_of(name):
+    return name.replace(" ", "_").replace(",", "").replace(".", "p")
+
+
+def run_figures(res):
+    f = figures(res)
+    f["removed 6 s"] = res["energy"]["removed_fraction"].get("6.0")
+    return f
+
+
 def spread(rows):
     """Mean, smallest and largest of each lag and RMS over the spread's runs that finished."""
     done = [rows[n]["figures"] for n in SPREAD if n in rows and "figures" in rows[n]]
@@ -63,7 +75,7 @@ def spread(rows):
 def table(rows, dr):
     sp = spread(rows)
     cols = ["H2 lag", "H4 lag", "H2 rms 0-2.5", "H2 rms 2.5-6", "H4 rms 0-2.5", "H4 rms 2.5-6",
-            "P1 5ms peak error", "removed 6 s", "wall_s"]
+            "P1 5ms peak error", "P1 impulse error", "removed 6 s", "wall_s"]
     out = ["| run (dr = %g m) | ranks | %s | H2 / H4 lag shift against the spread |" % (dr, " | ".join(cols)),
            "|---" * (len(cols) + 3) + "|"]
     for name, r in rows.items():
@@ -76,7 +88,7 @@ def table(rows, dr):
             v = f.get(c)
             if v is None:
                 cells.append("-")
-            elif c == "P1 5ms peak error" or c == "removed 6 s":
+            elif c.startswith("P1") or c == "removed 6 s":
                 cells.append("%+.0f %%" % (100 * v) if c.startswith("P1") else "%.0f %%" % (100 * v))
             elif c == "wall_s":
                 cells.append("%.0f" % v)
@@ -97,24 +109,33 @@ def main():
     ap.add_argument("--only", nargs="*", default=None)
     ap.add_argument("--out", default=str(ROOT / "docs" / "validation" / "dambreak_lag"))
     ap.add_argument("--work", default=str(ROOT / "out" / "dambreak_lag"))
+    ap.add_argument("--reanalyse", action="store_true")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     tag = ("%g" % a.dr).replace(".", "p")
     jpath = out / ("lag_%s.json" % tag)
     rows = json.loads(jpath.read_text()) if jpath.exists() else {}
+    if a.reanalyse:
+        for name, row in rows.items():
+            if "figures" in row:
+                res = reanalyse_dambreak("default", Path(a.work) / tag / slug_of(name), row["figures"]["wall_s"],
+                                         extra=row["options"])
+                res.pop("_series", None)
+                row["figures"], row["summary"] = run_figures(res), res
+        write_json(rows, jpath)
+        (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
+        return
     for name, (opts, ranks) in {**SPREAD, **CANDIDATES}.items():
         if (a.only and name not in a.only) or (not a.only and name in rows):
             continue
-        slug = name.replace(" ", "_").replace(",", "").replace(".", "p")
+        slug = slug_of(name)
         extra = dict(opts, dr=a.dr, snapshots="no")
         t0 = time.time()
         try:
             res = validate_dambreak("default", Path(a.work) / tag / slug, nprocs=ranks, extra=extra)
             res.pop("_series", None)
-            f = figures(res)
-            f["removed 6 s"] = res["energy"]["removed_fraction"].get("6.0")
-            rows[name] = {"options": extra, "ranks": ranks, "figures": f, "summary": res}
+            rows[name] = {"options": extra, "ranks": ranks, "figures": run_figures(res), "summary": res}
             shutil.copyfile(res["files"]["energy"], out / ("energy_%s_%s.dat" % (tag, slug)))
         except RuntimeError as e:
             err = [l for l in str(e).splitlines() if "ERROR" in l] or str(e).splitlines()[-1:]

@@ -59,6 +59,7 @@ def figures(res):
             "P1 5ms peak error": res["P1"].get("peak_5ms_error"),
             "P1 5ms peak time error": res["P1"].get("peak_5ms_time_error"),
             "P1 mean 1-2.5 error": res["P1"].get("mean_1_2.5_error"),
+            "P1 impulse error": res["P1"].get("impulse_0.38_0.5_error"),
             "lost": res["checks"]["fluid_count_max"] - res["checks"]["fluid_count_min"],
             "behind walls": res["checks"]["inside_walls_max"],
             "hanging": max([h["count"] for h in res["checks"]["hanging_on_walls"]] or [0]),

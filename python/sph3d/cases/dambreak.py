@@ -71,8 +71,26 @@ def moving_mean(t, p, width):
     return np.where(span > 0, out / np.where(span > 0, span, 1.0), p)
 
 
+def impulse(t, p, t0, t1):
+    """The integral of p over [t0, t1] (Pa s; trapezoidal on the samples, the ends interpolated),
+    None where the series does not cover the window."""
+    t = np.asarray(t, float)
+    p = np.asarray(p, float)
+    if t[0] > t0 or t[-1] < t1:
+        return None
+    m = (t > t0) & (t < t1)
+    tt = np.concatenate([[t0], t[m], [t1]])
+    pp = np.concatenate([[np.interp(t0, t, p)], p[m], [np.interp(t1, t, p)]])
+    return float(np.sum(0.5 * (pp[1:] + pp[:-1]) * np.diff(tt)))
+
+
+IMPACT = (0.38, 0.50)    # the impact on the box's face (s): the window of the impulse
+
+
 def pressure_figures(t, p):
-    """peak, its time, the peak of the 5-ms mean and its time, the mean over 1-2.5 s."""
+    """peak, its time, the peak of the 5-ms mean and its time, the mean over 1-2.5 s, and the
+    impulse over the impact (IMPACT: the pressure's integral, which the peak's height does not
+    change when the same momentum arrives in a thinner or thicker slab)."""
     t = np.asarray(t, float)
     p = np.asarray(p, float)
     k = int(np.argmax(p))
@@ -80,7 +98,8 @@ def pressure_figures(t, p):
     k5 = int(np.argmax(p5))
     m = (t >= 1.0) & (t <= 2.5)
     return {"peak": float(p[k]), "peak_time": float(t[k]), "peak_5ms": float(p5[k5]),
-            "peak_5ms_time": float(t[k5]), "mean_1_2.5": float(p[m].mean()) if m.any() else None}
+            "peak_5ms_time": float(t[k5]), "mean_1_2.5": float(p[m].mean()) if m.any() else None,
+            "impulse_0.38_0.5": impulse(t, p, *IMPACT)}
 
 
 def height_figures(ts, hs, te=None, he=None):
@@ -137,12 +156,33 @@ def energy_figures(path, volume):
             "kinetic_max_fraction": float(k.max() / avail)}
 
 
-def validate_dambreak(size, workdir, nprocs=2, extra=None):
+def dambreak_variables(size, extra=None):
     cfg = DAMBREAK_SIZES[size]
-    wd = Path(workdir) / ("dambreak_%s" % size)
     variables = {"dr": cfg["dr"], "tend": cfg["tend"], "snapshots": "yes"}
     variables.update(extra or {})
-    res = run_deck(EXAMPLES / "dambreak" / "in.dambreak", wd, nprocs=nprocs, tend=cfg["tend"], variables=variables)
+    return variables
+
+
+def validate_dambreak(size, workdir, nprocs=2, extra=None):
+    """Run in.dambreak at a size (with the deck variables extra) in workdir/dambreak_<size> and analyse it."""
+    variables = dambreak_variables(size, extra)
+    wd = Path(workdir) / ("dambreak_%s" % size)
+    res = run_deck(EXAMPLES / "dambreak" / "in.dambreak", wd, nprocs=nprocs, tend=float(variables["tend"]),
+                   variables=variables)
+    return analyse_dambreak(wd, size, variables, nprocs, res["wall_s"], res["log"])
+
+
+def reanalyse_dambreak(size, workdir, wall_s, extra=None):
+    """The figures of a run validate_dambreak(size, workdir, extra=extra) finished before (its
+    folder kept), with the run time it took (wall_s); the ranks from its log."""
+    wd = Path(workdir) / ("dambreak_%s" % size)
+    log = wd / "log.lammps"
+    return analyse_dambreak(wd, size, dambreak_variables(size, extra), lammps_log.loop(log)["ranks"], wall_s, str(log))
+
+
+def analyse_dambreak(wd, size, variables, nprocs, wall_s, log):
+    """The figures of a finished run of in.dambreak in wd (run with the deck variables)."""
+    res = {"wall_s": wall_s, "log": str(log)}
     _, hts = analysis.read_ave_time(wd / "dambreak.heights")
     _, htop = analysis.read_ave_time(wd / "dambreak.heights_top")
     _, prs = analysis.read_ave_time(wd / "dambreak.pressures")
@@ -154,7 +194,7 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
     ts = hts[:, 0]
     dr = float(variables["dr"])
     out = {"case": "dambreak", "size": size, "dr": dr, "ranks": nprocs, "machine": provenance.machine(),
-           "tend": float(ts[-1]), "wall_s": res["wall_s"], "steps": res["steps"], "options": variables}
+           "tend": float(ts[-1]), "wall_s": res["wall_s"], "options": variables}
     lp = lammps_log.loop(res["log"])
     loop, procs, steps, natoms = lp["loop_s"], lp["ranks"], lp["steps"], lp["atoms"]
     out.update({"particles": natoms, "fluid_particles": int(chk[0, 1]), "steps": steps, "loop_s": loop})
@@ -177,6 +217,8 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
             out[name]["peak_5ms_time_error"] = out[name]["peak_5ms_time"] - meas["peak_5ms_time"]
             if meas["mean_1_2.5"] and out[name]["mean_1_2.5"] is not None:
                 out[name]["mean_1_2.5_error"] = out[name]["mean_1_2.5"] / meas["mean_1_2.5"] - 1.0
+            if meas["impulse_0.38_0.5"] and out[name]["impulse_0.38_0.5"] is not None:
+                out[name]["impulse_0.38_0.5_error"] = out[name]["impulse_0.38_0.5"] / meas["impulse_0.38_0.5"] - 1.0
         else:
             out[name]["measured"] = None
     if (wd / "dambreak.energy").exists():
