@@ -18,7 +18,12 @@ answers (in-process LAMMPS, run 0: the state is exactly the one set).
   wall sensors in a tank at rest are tests/test_scene.py): with the hydrostatic
   density (the inverse of Eq. 2 for p = rho0 g (d - z)) the interpolated pressure at interior points equals
   rho0 g (d - z) to 0.5 % of rho0 g d (a linear field, interpolated with the
-  kernel's symmetric weights; the free surface and the walls are 2.5 h away)."""
+  kernel's symmetric weights; the free surface and the walls are 2.5 h away);
+- pressure with disc D nx ny nz: the mean over the disc's 49 points (a square
+  grid of spacing D/8 within it), equal to the mean of the same points read as
+  point probes to round-off (1e-12), and in the same linear field the value at
+  its centre within the point probe's 0.5 % budget (the disc's mean of a linear
+  field is its centre's)."""
 
 import numpy as np
 import pytest
@@ -47,6 +52,23 @@ thermo_style custom step c_pr[1] c_pr[2] c_pr[3] c_pr[4] c_pr[5] c_pr[6]
 run 0
 """)
     return [L.extract_compute("pr", 0, 1)[k] for k in range(6)]
+
+
+def test_disc_is_the_mean_of_its_points(lammps_instance):
+    dr, depth, D, c = 0.05, 0.5, 0.12, (0.5, 0.45, 0.25)
+    s = D / 8.0
+    pts = [(c[0], c[1] + i * s, c[2] + j * s) for i in range(-4, 5) for j in range(-4, 5) if i * i + j * j <= 16]
+    assert len(pts) == 49
+    probes = " ".join("pressure %.17g %.17g %.17g" % p for p in pts)
+    extra = (f"compute disc all sph3d/probe pressure {c[0]} {c[1]} {c[2]} disc {D} 1 0 0 extrapolate hydrostatic\n"
+             f"compute pts all sph3d/probe {probes} extrapolate hydrostatic\n"
+             "variable d equal c_disc[1]\nvariable q equal c_pts[1]")
+    block(lammps_instance, dr, 1.2, depth, extra=extra)
+    L = lammps_instance
+    disc = L.extract_compute("disc", 0, 1)[0]
+    mean = np.mean([L.extract_compute("pts", 0, 1)[k] for k in range(len(pts))])
+    assert abs(disc - mean) <= 1e-12 * abs(mean), (disc, mean)
+    assert abs(disc - RHO0 * G * (depth - c[2])) < 0.005 * RHO0 * G * depth, disc
 
 
 @pytest.mark.parametrize("dr,hfac", [(0.05, 1.2), (0.025, 1.2), (0.05, 1.5)])

@@ -55,14 +55,31 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
     if (key == "height") {
       if (iarg + 3 > narg) error->all(FLERR, "compute sph3d/probe: 'height' needs x y");
       probes.push_back({1, utils::numeric(FLERR, arg[iarg + 1], false, lmp),
-                        utils::numeric(FLERR, arg[iarg + 2], false, lmp), 0.0});
+                        utils::numeric(FLERR, arg[iarg + 2], false, lmp), 0.0, 0.0, {0.0, 0.0, 0.0}});
       iarg += 3;
     } else if (key == "pressure") {
       if (iarg + 4 > narg) error->all(FLERR, "compute sph3d/probe: 'pressure' needs x y z");
       probes.push_back({0, utils::numeric(FLERR, arg[iarg + 1], false, lmp),
                         utils::numeric(FLERR, arg[iarg + 2], false, lmp),
-                        utils::numeric(FLERR, arg[iarg + 3], false, lmp)});
+                        utils::numeric(FLERR, arg[iarg + 3], false, lmp), 0.0, {0.0, 0.0, 0.0}});
       iarg += 4;
+    } else if (key == "disc") {
+      // the preceding pressure probe reads the mean over a disc (a transducer's face) of diameter D
+      // centred on its point, normal to (nx, ny, nz)
+      if (iarg + 5 > narg) error->all(FLERR, "compute sph3d/probe: 'disc' needs D nx ny nz");
+      if (probes.empty() || probes.back().height || probes.back().disc > 0.0)
+        error->all(FLERR, "compute sph3d/probe: 'disc' follows the 'pressure x y z' it applies to (once)");
+      Probe &p = probes.back();
+      p.disc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(p.disc > 0.0)) error->all(FLERR, "compute sph3d/probe: disc diameter must be > 0, got {}", arg[iarg + 1]);
+      double len = 0.0;
+      for (int d = 0; d < 3; d++) {
+        p.n[d] = utils::numeric(FLERR, arg[iarg + 2 + d], false, lmp);
+        len += p.n[d] * p.n[d];
+      }
+      if (!(len > 0.0)) error->all(FLERR, "compute sph3d/probe: disc normal must not be zero");
+      for (int d = 0; d < 3; d++) p.n[d] /= std::sqrt(len);
+      iarg += 5;
     } else if (key == "mode") {
       if (iarg + 2 > narg) error->all(FLERR, "compute sph3d/probe: 'mode' needs integral or top");
       const std::string m = arg[iarg + 1];
@@ -102,10 +119,53 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "compute sph3d/probe: {} probe {} at {} = {} is outside the box ({} to {})",
                    p.height ? "height" : "pressure", k + 1, "xyz"[d], c[d], domain->boxlo[d], domain->boxhi[d]);
   }
+  disc_points();
   vector_flag = 1;
   size_vector = (int) probes.size();
   extvector = 0;
   vector = new double[size_vector];
+}
+
+/* ----------------------------------------------------------------------
+   the points each pressure probe reads: its point, or on a disc the points
+   of a square grid of spacing D/8 within it (49 points; equal areas, so the
+   disc's mean is their mean: a pressure linear across the disc reads its
+   value at the centre), in the plane normal to n
+------------------------------------------------------------------------- */
+
+void ComputeSPH3DProbe::disc_points()
+{
+  points.clear();
+  for (size_t k = 0; k < probes.size(); k++) {
+    const Probe &p = probes[k];
+    if (p.height) continue;
+    if (p.disc <= 0.0) {
+      points.push_back({(int) k, p.x, p.y, p.z, 1.0});
+      continue;
+    }
+    // two unit vectors spanning the disc: e1 normal to n and to the axis n is least along, e2 = n x e1
+    const double *n = p.n;
+    const int a = (std::fabs(n[0]) <= std::fabs(n[1]) && std::fabs(n[0]) <= std::fabs(n[2])) ? 0
+                  : (std::fabs(n[1]) <= std::fabs(n[2]) ? 1 : 2);
+    double e1[3] = {0.0, 0.0, 0.0};
+    e1[a] = 1.0;
+    const double dot = n[a];
+    double len = 0.0;
+    for (int d = 0; d < 3; d++) {
+      e1[d] -= dot * n[d];
+      len += e1[d] * e1[d];
+    }
+    for (int d = 0; d < 3; d++) e1[d] /= std::sqrt(len);
+    const double e2[3] = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]};
+    const double R = 0.5 * p.disc, s = p.disc / 8.0;
+    for (int i = -4; i <= 4; i++)
+      for (int j = -4; j <= 4; j++) {
+        const double u = i * s, v = j * s;
+        if (u * u + v * v > R * R * (1.0 + 1e-12)) continue;
+        points.push_back({(int) k, p.x + u * e1[0] + v * e2[0], p.y + u * e1[1] + v * e2[1],
+                          p.z + u * e1[2] + v * e2[2], 1.0});
+      }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -235,15 +295,15 @@ void ComputeSPH3DProbe::heights(std::vector<double> &out)
 void ComputeSPH3DProbe::pressures(std::vector<double> &out)
 {
   const double h = pair->params().h;
-  const double cut2 = (KernelM5::support * h) * (KernelM5::support * h);
-  std::vector<int> points;
-  for (size_t k = 0; k < probes.size(); k++)
-    if (!probes[k].height) points.push_back((int) k);
+  const double cut = KernelM5::support * h, cut2 = cut * cut;
   if (points.empty()) return;
 
   const double *press = pair->particle_pressure();
   const double *g = pair->gravity();
   std::vector<double> sums(2 * points.size(), 0.0), all(sums.size());
+  // a bounding sphere per probe (its disc's radius + the support): most particles skip its points
+  std::vector<double> reach(probes.size(), 0.0);
+  for (size_t k = 0; k < probes.size(); k++) reach[k] = (0.5 * probes[k].disc + cut) * (0.5 * probes[k].disc + cut);
   double **x = atom->x, **f = atom->f;
   const double *rho = atom->rho, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
@@ -254,8 +314,18 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
     double ge[3] = {g[0], g[1], g[2]};
     if (dynamic)
       for (int d = 0; d < 3; d++) ge[d] -= f[i][d] / mass[type[i]];
+    int near = -1;    // the probe whose sphere holds i (points are grouped by probe)
     for (size_t k = 0; k < points.size(); k++) {
-      const Probe &p = probes[points[k]];
+      const Point &p = points[k];
+      if (p.probe != near) {
+        const Probe &c = probes[p.probe];
+        const double cx = x[i][0] - c.x, cy = x[i][1] - c.y, cz = x[i][2] - c.z;
+        if (cx * cx + cy * cy + cz * cz >= reach[p.probe]) {
+          while (k + 1 < points.size() && points[k + 1].probe == p.probe) k++;
+          continue;
+        }
+        near = p.probe;
+      }
       const double dx = x[i][0] - p.x, dy = x[i][1] - p.y, dzz = x[i][2] - p.z;
       const double r2 = dx * dx + dy * dy + dzz * dzz;
       if (r2 >= cut2) continue;
@@ -266,6 +336,13 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
     }
   }
   MPI_Allreduce(sums.data(), all.data(), (int) sums.size(), MPI_DOUBLE, MPI_SUM, world);
-  for (size_t k = 0; k < points.size(); k++)
-    out[points[k]] = (all[2 * k + 1] > 0.0) ? all[2 * k] / all[2 * k + 1] : 0.0;
+  // a probe reads its points' mean (weights w); a point with no fluid within 2.5h reads 0 (a dry sensor)
+  std::vector<double> num(probes.size(), 0.0), den(probes.size(), 0.0);
+  for (size_t k = 0; k < points.size(); k++) {
+    const double pk = (all[2 * k + 1] > 0.0) ? all[2 * k] / all[2 * k + 1] : 0.0;
+    num[points[k].probe] += points[k].w * pk;
+    den[points[k].probe] += points[k].w;
+  }
+  for (size_t k = 0; k < probes.size(); k++)
+    if (!probes[k].height) out[k] = num[k] / den[k];
 }

@@ -22,8 +22,17 @@ class ComputeSPH3DProbe : public Compute {
   struct Probe {
     int height;    // 1: height along the vertical line (x,y); 0: pressure at (x,y,z)
     double x, y, z;
+    double disc;      // a pressure probe's sensing disc: its diameter (0: the point alone)
+    double n[3];      // the disc's normal (unit)
   };
   std::vector<Probe> probes;
+  // the points a pressure probe reads (its point, or its disc's points): probe index, position, weight
+  struct Point {
+    int probe;
+    double x, y, z, w;
+  };
+  std::vector<Point> points;
+  void disc_points();
   double zlo, zhi, dz;    // search grid of the height probes
   int mode;               // TOP or INTEGRAL (of the height probes)
   int dynamic;            // 1: the pressure extrapolation uses rho (g - a_b), a_b = f_b/m_b
