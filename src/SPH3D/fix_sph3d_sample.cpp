@@ -168,7 +168,6 @@ int FixSPH3DSample::setmask()
 
 void FixSPH3DSample::init()
 {
-  SPH3D::refuse_fix_move(lmp, "fix sph3d/sample", "shortens steps to land on the sampling times");
   dump_index.clear();
   for (const auto &id : dump_ids) {
     const int k = output->find_dump(id.c_str());
@@ -184,6 +183,16 @@ void FixSPH3DSample::init()
   for (int i = modify->find_fix(id) + 1; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, "sph3d/dt") == 0)
       error->all(FLERR, "fix sph3d/sample {} must be defined after fix sph3d/dt {}", id, modify->fix[i]->id);
+  // with a fixed step that the sampling times fall on (start and interval whole numbers of steps) no
+  // step is shortened, so fix move (which refuses a changing step) may move walls; else refused
+  const double dt = update->dt;
+  auto whole = [dt](double t) { return std::fabs(t / dt - std::round(t / dt)) <= 1.0e-9 * std::max(1.0, t / dt); };
+  if (has_dt_fix || !whole(interval) || !whole(start)) {
+    const std::string why = has_dt_fix ? std::string("shortens steps to land on the sampling times (after fix sph3d/dt)")
+                                       : fmt::format("shortens steps to land on the sampling times ({} s from {} s is "
+                                                     "not a whole number of steps of {} s)", interval, start, dt);
+    SPH3D::refuse_fix_move(lmp, "fix sph3d/sample", why.c_str());
+  }
   dt_user = update->dt;
   shortened = 0;
   sample_step = -1;
@@ -256,10 +265,12 @@ void FixSPH3DSample::plan()
   const double r = next_time - t;
   double dt_next = dt;
   sample_step = -1;
-  if (r <= dt * (1.0 + 1.0e-12)) {
-    dt_next = r;
+  // a sample one step away within round-off of the step (1e-9) keeps the step as it is: a fixed step
+  // that the sampling times fall on is never changed (fix move, init)
+  if (r <= dt * (1.0 + 1.0e-9)) {
+    dt_next = (r >= dt * (1.0 - 1.0e-9)) ? dt : r;
     sample_step = step + 1;
-  } else if (r < 2.0 * dt) {
+  } else if (r < 2.0 * dt * (1.0 - 1.0e-9)) {
     dt_next = 0.5 * r;
   }
   shortened = (dt_next != dt);
