@@ -8,8 +8,8 @@ records the fluid's energy budget (kinetic + potential + elastic every 0.01 s,
 in.dambreak's OUT.energy, copied beside the result).
 
     /usr/bin/python3 bench/dambreak_lag.py [--dr 0.04] [--only NAME ...] [--out docs/validation/dambreak_lag]
-    /usr/bin/python3 bench/dambreak_lag.py --reanalyse [--dr 0.04]   (the figures again from the runs'
-        folders under --work, each run's time kept)
+    /usr/bin/python3 bench/dambreak_lag.py --reanalyse [--dr 0.04] [--only NAME ...]   (the figures
+        again from the runs' folders under --work, each run's time kept)
 
 Writes OUT/lag_<dr>.json (every run's figures and summary; rows kept across
 invocations, so a run can be added later), OUT/lag_<dr>.md (the table: the
@@ -123,7 +123,7 @@ def main():
     rows = json.loads(jpath.read_text()) if jpath.exists() else {}
     if a.reanalyse:
         for name, row in rows.items():
-            if "figures" in row:
+            if "figures" in row and (not a.only or name in a.only):
                 res = reanalyse_dambreak("default", Path(a.work) / tag / slug_of(name), row["figures"]["wall_s"],
                                          extra=row["options"])
                 res.pop("_series", None)
