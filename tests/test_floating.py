@@ -19,6 +19,8 @@ Asserted at dr = 2.5 cm (21,440 particles, 2 ranks):
   its weight pushes it 0.12 mm into it at 10^4 J/m^2), at rest;
 - fix rigid on fluid particles is an error naming the fix and the group."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -35,6 +37,9 @@ def half_density(tmp_path_factory):
 
 
 def check_half_density(r):
+    # the body's weight from fix rigid's gravity keyword: LAMMPS's warning about gravity on rigid bodies
+    # read from a file (which it gives without the keyword) does not appear
+    assert "Gravity may not be correctly applied" not in Path(r["log"]).read_text()
     H = r["sides_m"][2]
     assert r["draft_start_m"] == pytest.approx(r["draft_archimedes_m"] - DR)    # released one layer high
     assert abs(r["fit"]["eq"] - 0.5 * H) <= 0.02 * H, r["fit"]

@@ -74,6 +74,7 @@ def run_floating(workdir, nprocs=2, fit_from=0.5, **variables):
     M, deq = info["mass"], info["deq"]
     k = 1000.0 * G * A_b * A_t / (A_t - A_b)    # the restoring force per metre of heave, the tank's level rise with it
     out = {"variables": variables, "wall_s": res["wall_s"], "steps": res["steps"], "particles": res["particles"],
+           "log": str(res["log"]),
            "mass_kg": M, "sides_m": [bLx, bLy, bLz], "draft_archimedes_m": deq, "draft_start_m": info["d0"],
            "period_hydrostatic_s": float(2 * np.pi * np.sqrt(M / k)),
            "period_open_water_s": float(2 * np.pi * np.sqrt(M / (1000.0 * G * A_b))),
