@@ -17,7 +17,8 @@ Asserted at dr = 2.5 cm (21,440 particles, 2 ranks):
 - a box of 1.5 times the density of water sinks and rests on the floor: its
   bottom within 0.1 dr of the floor's face (the contact wall's range is 0.5 dr;
   its weight pushes it 0.12 mm into it at 10^4 J/m^2), at rest;
-- fix rigid on fluid particles is an error naming the fix and the group."""
+- fix rigid on fluid particles is an error naming the fix and the group; fix rigid/small (which needs
+  molecule IDs, absent from atom_style sph3d) is an error naming fix rigid instead."""
 
 from pathlib import Path
 
@@ -78,6 +79,22 @@ def test_fix_rigid_on_fluid_is_an_error(tmp_path):
     assert p.returncode != 0
     assert "fix sph3d/euler: fix float (rigid) group wet holds" in p.stdout, p.stdout[-2000:]
     assert "fluid particles: a floating body is made of wall and fictitious particles only" in p.stdout
+
+
+def test_fix_rigid_small_is_an_error(tmp_path):
+    # LAMMPS's rigid/small reads its body file through molecule IDs (it crashed here without them) and
+    # would otherwise weigh the box by its particles' SPH masses: refused, naming fix rigid instead
+    text = (EXAMPLES / "floating" / "in.floating").read_text()
+    line = "fix float body rigid single infile ${out}.rigid gravity grav"
+    assert line in text
+    text = text.replace(line, "variable bid atom gmask(body)\nfix float body rigid/small custom v_bid infile "
+                        "${out}.rigid gravity grav")
+    text = text.replace("f_float[1][3]", "0.0").replace("f_float[1][6]", "0.0").replace(
+        "f_float[1][1]", "0.0").replace("f_float[1][2]", "0.0")
+    p = run_lmp(text, tmp_path, vars_={"dr": 0.05, "tend": 0.01, "edir": EXAMPLES}, check=False)
+    assert p.returncode != 0
+    assert "fix sph3d/euler: fix float (rigid/small) needs molecule IDs, which atom_style sph3d has not" in p.stdout, \
+        p.stdout[-2000:]
 
 
 # wallrho extrapolate on the serial/parallel check's collapsing column (test_faults' scene): summation

@@ -88,6 +88,13 @@ void FixSPH3DEuler::init()
   for (int m = 0; m < modify->nfix; m++) {
     Fix *f = modify->fix[m];
     if (strncmp(f->style, "rigid", 5) != 0) continue;
+    // fix rigid/small reads a body file through molecule IDs (LAMMPS crashes where there are none)
+    // and without one weighs a body by its particles' SPH masses (rho0 dr^3 each): no floating body
+    if (strncmp(f->style, "rigid/small", 11) == 0 && !atom->molecule_flag)
+      error->all(FLERR, "{}: fix {} ({}) needs molecule IDs, which atom_style sph3d has not: it reads its bodies' "
+                 "masses (infile) through them and would otherwise weigh a body by its particles' SPH masses; use "
+                 "fix rigid with infile (single, or group N for several bodies; docs/moving_walls.md)", me, f->id,
+                 f->style);
     const bigint nfluid = pair->count_fluid(f->groupbit);
     if (nfluid > 0)
       error->all(FLERR, "{}: fix {} ({}) group {} holds {} fluid particles: a floating body is made "
