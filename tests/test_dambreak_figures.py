@@ -1,7 +1,7 @@
 """The dam break's figures (sph3d.cases.dambreak) on series whose answer is known:
 the impulse against the closed-form integral, the lag measure against a shift put
 into the measured H2 series, the level layer's potential energy against its
-closed form. Tolerances: round-off for the integrals (trapezoidal on a linear
+closed form, the transducer's low-pass against the first-order ramp response. Tolerances: round-off for the integrals (trapezoidal on a linear
 series is exact), and the lag's search step (0.005 s) for the shift."""
 
 import numpy as np
@@ -38,3 +38,19 @@ def test_rest_potential_of_a_level_layer():
     v = 0.1
     d = v / (A - foot)
     assert db.rest_potential(v) == pytest.approx(1000.0 * 9.81 * (A - foot) * d * d / 2, rel=1e-12)
+
+
+def test_lowpass_is_the_first_order_response():
+    # a ramp p = t through y' = (p - y)/tau from y(0) = 0: y = t - tau (1 - exp(-t/tau)); the filter
+    # is exact for an input linear between samples (uneven samples here), so to round-off
+    tau = 0.004
+    t = np.cumsum(np.r_[0.0, np.random.default_rng(5).uniform(2e-4, 1e-3, 400)])
+    y = db.lowpass(t, t, tau)
+    assert np.allclose(y, t - tau * (1.0 - np.exp(-t / tau)), rtol=0, atol=1e-14)
+    # a constant stays itself, and a short pulse loses its peak but keeps its integral (the impulse)
+    assert np.allclose(db.lowpass(t, np.full_like(t, 3.0), tau), 3.0, rtol=0, atol=1e-13)
+    tt = np.linspace(0.0, 1.0, 10001)
+    p = np.where((tt > 0.40) & (tt < 0.405), 1.0e4, 0.0)
+    y = db.lowpass(tt, p, tau)
+    assert y.max() < 0.75 * p.max()
+    assert db.impulse(tt, y, 0.38, 0.5) == pytest.approx(db.impulse(tt, p, 0.38, 0.5), rel=1e-6)

@@ -87,6 +87,20 @@ def impulse(t, p, t0, t1):
 IMPACT = (0.38, 0.50)    # the impact on the box's face (s): the window of the impulse
 
 
+def lowpass(t, p, tau):
+    """p through a first-order low-pass of time constant tau (a transducer's response,
+    y' = (p - y)/tau, y(t0) = p(t0)), exact for p linear between the samples."""
+    t = np.asarray(t, float)
+    p = np.asarray(p, float)
+    y = np.empty_like(p)
+    y[0] = p[0]
+    for k in range(1, len(p)):
+        dt = t[k] - t[k - 1]
+        a = np.exp(-dt / tau)
+        y[k] = a * y[k - 1] + p[k] - a * p[k - 1] - (p[k] - p[k - 1]) * (tau / dt) * (1.0 - a)
+    return y
+
+
 def pressure_figures(t, p):
     """peak, its time, the peak of the 5-ms mean and its time, the mean over 1-2.5 s, and the
     impulse over the impact (IMPACT: the pressure's integral, which the peak's height does not
@@ -172,16 +186,19 @@ def validate_dambreak(size, workdir, nprocs=2, extra=None):
     return analyse_dambreak(wd, size, variables, nprocs, res["wall_s"], res["log"])
 
 
-def reanalyse_dambreak(size, workdir, wall_s, extra=None):
+def reanalyse_dambreak(size, workdir, wall_s, extra=None, lowpass_tau=None):
     """The figures of a run validate_dambreak(size, workdir, extra=extra) finished before (its
     folder kept), with the run time it took (wall_s); the ranks from its log."""
     wd = Path(workdir) / ("dambreak_%s" % size)
     log = wd / "log.lammps"
-    return analyse_dambreak(wd, size, dambreak_variables(size, extra), lammps_log.loop(log)["ranks"], wall_s, str(log))
+    return analyse_dambreak(wd, size, dambreak_variables(size, extra), lammps_log.loop(log)["ranks"], wall_s, str(log),
+                            lowpass_tau=lowpass_tau)
 
 
-def analyse_dambreak(wd, size, variables, nprocs, wall_s, log):
-    """The figures of a finished run of in.dambreak in wd (run with the deck variables)."""
+def analyse_dambreak(wd, size, variables, nprocs, wall_s, log, lowpass_tau=None):
+    """The figures of a finished run of in.dambreak in wd (run with the deck variables); with
+    lowpass_tau (s) each sensor's figures also through lowpass() under its "lowpass" key (not
+    part of the default figures: the transducers' response time is not in the data set)."""
     res = {"wall_s": wall_s, "log": str(log)}
     _, hts = analysis.read_ave_time(wd / "dambreak.heights")
     _, htop = analysis.read_ave_time(wd / "dambreak.heights_top")
@@ -209,6 +226,8 @@ def analyse_dambreak(wd, size, variables, nprocs, wall_s, log):
     tp = prs[:, 0]
     for k, name in enumerate(PRESSURE_PROBES):
         out[name] = pressure_figures(tp, prs[:, k + 1])
+        if lowpass_tau:
+            out[name]["lowpass"] = dict(pressure_figures(tp, lowpass(tp, prs[:, k + 1], lowpass_tau)), tau=lowpass_tau)
         pe = measured_p.get(name)
         if pe is not None:
             meas = pressure_figures(tpe, pe)
