@@ -2,7 +2,8 @@
 """Where does the return wave's lag come from? The MARIN dam break run several
 times with round-off-sized differences only (the run-to-run spread), then with
 each candidate cause changed alone (the numerical sound speed, h/dr, the
-integrator, inviscid, free-slip walls, a gate lifted at 1.5 or 3 m/s), each
+integrator, inviscid, free-slip walls, the boundary densities extrapolated from
+the fluid's pressure instead of Eq. 13, a gate lifted at 1.5 or 3 m/s), each
 against the spread. Every run
 records the fluid's energy budget (kinetic + potential + elastic every 0.01 s,
 in.dambreak's OUT.energy, copied beside the result).
@@ -49,6 +50,7 @@ CANDIDATES = {
     "h 1.5 dr": ({"hdr": 1.5}, 2),
     "h 2 dr": ({"hdr": 2.0}, 2),
     "wall slip": ({"wall": "slip"}, 2),
+    "wallrho extrapolate": ({"wallrho": "extrapolate"}, 2),    # the boundary pressure from the fluid's, not Eq. 13
     # the gate lifted by fix move (a fixed step under 0.4 h/c0 that pdt is a whole number of)
     "gate 1.5 m/s": ({"gatev": 1.5}, 2),
     "gate 3 m/s": ({"gatev": 3.0}, 2),
