@@ -125,7 +125,7 @@ def test_moving_wall_plots_from_the_committed_results(tmp_path, case):
     from sph3d.validate import CASES
     res = record(case)
     assert res["case"] == case and res["size"] == "default" and res["runs"]
-    CASES[case][1](res, tmp_path / "p.png")
+    CASES[case].plot(res, tmp_path / "p.png")
     assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -174,3 +174,17 @@ def test_wavemaker_record_converges_to_biesel():
         g1, g2 = r1["gauges"]["xg1"], r1["gauges"]["xg2"]
         damping_per_m = (g1["H_over_S"] - g2["H_over_S"]) / g1["H_over_S"] / (g2["x_m"] - g1["x_m"])
         assert abs(e0) <= damping_per_m * r1["gauges"][gauge]["x_m"] + 0.03, (gauge, e0)
+
+
+def test_cases_options_follow_their_protocol(tmp_path):
+    """The command line reads each case's Case (sph3d.validate): its default ranks and the options it
+    takes; an option the case does not take is an error naming the cases that do (before any run)."""
+    from sph3d.validate import CASES
+    assert CASES["parallel"].default_ranks() == 4 and CASES["poiseuille"].default_ranks() == 1
+    assert {n for n, c in CASES.items() if "var" in c.options} == {"dambreak", "hill"}
+    r = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "validate", "tank", "--size", "quick",
+                        "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--workdir",
+                        str(tmp_path / "runs"), "--var", "dr=0.05"], cwd=ROOT, env=env(), capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 2 and "validate tank takes no --var (the cases that do: dambreak, hill)" in r.stderr
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())

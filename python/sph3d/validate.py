@@ -8,20 +8,45 @@ CASE: poiseuille, parallel, dambreak, tank, hill, floating, sloshing, wavemaker.
 """
 
 import json
+import os
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable, Optional
 
 import numpy as np
 
 from .cases import dambreak, floating, hill, parallel, poiseuille, sloshing, tank, wavemaker
 
-CASES = {"poiseuille": (poiseuille.validate_poiseuille, poiseuille.plot_poiseuille),
-         "parallel": (parallel.validate_parallel, parallel.plot_parallel),
-         "dambreak": (dambreak.validate_dambreak, dambreak.plot_dambreak),
-         "tank": (tank.validate_tank, tank.plot_tank),
-         "hill": (hill.validate_hill, hill.plot_hill),
-         "floating": (floating.validate_floating, floating.plot_floating),
-         "sloshing": (sloshing.validate_sloshing, sloshing.plot_sloshing),
-         "wavemaker": (wavemaker.validate_wavemaker, wavemaker.plot_wavemaker)}
+
+@dataclass(frozen=True)
+class Case:
+    """A validation case as the command line runs it: run(size, workdir, nprocs, **options) returns
+    the JSON-ready summary, plot(summary, path) draws it; ranks: its default rank count (an int,
+    or "cores": this machine's cores); options: the command-line options it takes ("var": deck
+    variables, passed as extra=; "forms": the viscous forms, as forms=); headline(summary, json,
+    plot): the lines the command prints after the run, where the case has them."""
+    name: str
+    run: Callable
+    plot: Callable
+    ranks: object = 1
+    options: tuple = ()
+    headline: Optional[Callable] = None
+
+    def default_ranks(self):
+        return (os.cpu_count() or 1) if self.ranks == "cores" else int(self.ranks)
+
+
+CASES = {c.name: c for c in (
+    Case("poiseuille", poiseuille.validate_poiseuille, poiseuille.plot_poiseuille, options=("forms",)),
+    Case("parallel", parallel.validate_parallel, parallel.plot_parallel, ranks=4),
+    Case("dambreak", dambreak.validate_dambreak, dambreak.plot_dambreak, ranks="cores", options=("var",),
+         headline=dambreak.headline),
+    Case("tank", tank.validate_tank, tank.plot_tank, ranks="cores"),
+    Case("hill", hill.validate_hill, hill.plot_hill, ranks="cores", options=("var",)),
+    Case("floating", floating.validate_floating, floating.plot_floating),
+    Case("sloshing", sloshing.validate_sloshing, sloshing.plot_sloshing),
+    Case("wavemaker", wavemaker.validate_wavemaker, wavemaker.plot_wavemaker),
+)}
 
 
 def write_json(res, path):

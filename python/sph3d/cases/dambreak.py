@@ -322,3 +322,40 @@ def plot_dambreak(res, path):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def headline(res, json_path, plot_path):
+    """The lines `python3 -m sph3d validate dambreak` prints after its run (make demo)."""
+    f = res["files"]
+    fmt = lambda x, u="", p="%.3f": "-" if x is None else ((p + "%s") % (x, u))  # noqa: E731
+    c = res["checks"]
+    lines = [
+        "MARIN dam break, dr = %.3g m, %d particles (%d fluid), %.2f s physical in %d steps, %.0f s wall on %d ranks"
+        % (res["dr"], res["particles"], res["fluid_particles"], res["tend"], res["steps"], res["wall_s"], res["ranks"]),
+        "  water volume %.4f m^3 (physical %.4f m^3); heights are wetted lengths (probe mode integral)"
+        % (res["fluid_volume"], res["fluid_volume_physical"]),
+    ]
+    for name in ("H1", "H2", "H3", "H4"):
+        r = res[name]
+        if r["measured"] is None:
+            lines.append("  %s: front arrival %s (no measurement)" % (name, fmt(r["arrival"], " s")))
+        else:
+            lines.append("  %s: RMS 0-2.5 s %s, 2.5-6 s %s, lag %s; arrival %s (measured %s)"
+                         % (name, fmt(r["rms_0_2.5"], " m"), fmt(r["rms_2.5_6"], " m"), fmt(r["lag_2.5_6"], " s"),
+                            fmt(r["arrival"], " s"), fmt(r["arrival_measured"], " s")))
+    for name in ("P1", "P2"):
+        r = res[name]
+        m = r["measured"]
+        lines.append("  %s: 5-ms peak %s at %s (measured %s at %s); mean 1-2.5 s %s (measured %s)"
+                     % (name, fmt(r["peak_5ms"], " Pa", "%.0f"), fmt(r["peak_5ms_time"], " s"),
+                        fmt(m["peak_5ms"], " Pa", "%.0f"), fmt(m["peak_5ms_time"], " s"),
+                        fmt(r["mean_1_2.5"], " Pa", "%.0f"), fmt(m["mean_1_2.5"], " Pa", "%.0f")))
+    hang = max([h["count"] for h in c["hanging_on_walls"]] or [0])
+    lines += [
+        "  fluid particles %d..%d, behind walls or in the box at most %d, hanging on walls at most %d, NaN: %s"
+        % (c["fluid_count_min"], c["fluid_count_max"], c["inside_walls_max"], hang, c["nan"]),
+        "  plot %s, summary %s" % (plot_path, json_path),
+        "  probes %s, %s; snapshots %s" % (f["heights"], f["pressures"], ", ".join(f["snapshots"][:4])
+                                           + (" ..." if len(f["snapshots"]) > 4 else "")),
+    ]
+    return "\n".join(lines)
