@@ -59,7 +59,7 @@ LAGS = ("H2 lag", "H4 lag")
 
 
 def slug_of(name):
-    return name.replace(" ", "_").replace(",", "").replace(".", "p")
+    return name.replace(" ", "_").replace(",", "").replace(".", "p").replace("/", "")
 
 
 def run_figures(res):
@@ -82,7 +82,7 @@ def spread(rows):
 def table(rows, dr):
     sp = spread(rows)
     cols = ["H2 lag", "H4 lag", "H2 rms 0-2.5", "H2 rms 2.5-6", "H4 rms 0-2.5", "H4 rms 2.5-6",
-            "P1 5ms peak error", "P1 impulse error", "removed 6 s", "wall_s"]
+            "P1 5ms peak error", "P1 impulse error", "removed 6 s", "steps"]
     out = ["| run (dr = %g m) | ranks | %s | H2 / H4 lag shift against the spread |" % (dr, " | ".join(cols)),
            "|---" * (len(cols) + 3) + "|"]
     for name, r in rows.items():
@@ -97,8 +97,8 @@ def table(rows, dr):
                 cells.append("-")
             elif c.startswith("P1") or c == "removed 6 s":
                 cells.append("%+.0f %%" % (100 * v) if c.startswith("P1") else "%.0f %%" % (100 * v))
-            elif c == "wall_s":
-                cells.append("%.0f" % v)
+            elif c == "steps":
+                cells.append("{:,}".format(v))
             else:
                 cells.append("%+.3f" % v if "lag" in c else "%.3f" % v)
         shift = "(spread)" if name in SPREAD else " / ".join(
@@ -107,7 +107,9 @@ def table(rows, dr):
         out.append("| %s | %d | %s | %s |" % (name, r["ranks"], " | ".join(cells), shift))
     lines = ["spread over %d runs: " % sp["runs"] + ", ".join(
         "%s %+.3f [%+.3f, %+.3f]" % (k, sp[k]["mean"], sp[k]["min"], sp[k]["max"]) for k in LAGS if k in sp)]
-    return "\n".join(out) + "\n\n" + lines[0] + " s; * : outside the spread's range\n"
+    return "\n".join(out) + "\n\n" + lines[0] + (" s; * : outside the spread's range. The runs' cost is their step "
+                                                   "count (their run times, in the JSON, were taken with other work on "
+                                                   "the cores)\n")
 
 
 def main():
