@@ -14,8 +14,8 @@ in.dambreak's OUT.energy, copied beside the result).
 
 Writes OUT/lag_<dr>.json (every run's figures and summary; rows kept across
 invocations, so a run can be added later), OUT/lag_<dr>.md (the table: the
-spread, then each candidate's shift of the mean lag against it) and
-OUT/energy_<dr>_<run>.dat.
+spread, then each candidate's shift of the mean lag against it),
+OUT/energy_<dr>_<run>.dat and OUT/lag_<dr>.png (the lags and the energy removed).
 """
 
 import argparse
@@ -112,6 +112,42 @@ def table(rows, dr):
                                                    "the cores)\n")
 
 
+def plot(rows, out, tag, dr):
+    """OUT/lag_<tag>.png: each run's H2 and H4 lag against the spread's range, and the share of the
+    releasable energy removed over time (from the energy files beside it)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    fig, ax = plt.subplots(1, 2, figsize=(13, 5))
+    sp = spread(rows)
+    done = [(n, r) for n, r in rows.items() if "figures" in r]
+    for k, key in enumerate(LAGS):
+        y = np.arange(len(done))
+        ax[0].barh(y + 0.2 * (2 * k - 1), [r["figures"][key] for _, r in done], height=0.38, label=key)
+        if key in sp:
+            ax[0].axvspan(sp[key]["min"], sp[key]["max"], color="C%d" % k, alpha=0.15)
+    ax[0].set_yticks(np.arange(len(done)))
+    ax[0].set_yticklabels([n for n, _ in done], fontsize=8)
+    ax[0].set_xlabel("lag of the return wave (s; bands: the spread's range)")
+    ax[0].legend(fontsize=8)
+    for n, r in done:
+        e = out / ("energy_%s_%s.dat" % (tag, slug_of(n)))
+        if not e.exists():
+            continue
+        a = np.loadtxt(e, comments="#")
+        en = a[:, 1] + a[:, 2] + a[:, 3]
+        avail = r["summary"]["energy"]["available_J"]
+        ax[1].plot(a[:, 0], (en[0] - en) / avail, lw=1, label=n)
+    ax[1].set_xlabel("t (s)")
+    ax[1].set_ylabel("energy removed / energy the collapse can release")
+    ax[1].legend(fontsize=7)
+    fig.suptitle("MARIN dam break, dr = %g m: the lag's candidates (bench/dambreak_lag.py)" % dr, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / ("lag_%s.png" % tag), dpi=90)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--dr", type=float, default=0.04)
@@ -134,6 +170,7 @@ def main():
                 row["figures"], row["summary"] = run_figures(res), res
         write_json(rows, jpath)
         (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
+        plot(rows, out, tag, a.dr)
         return
     for name, (opts, ranks) in {**SPREAD, **CANDIDATES}.items():
         if (a.only and name not in a.only) or (not a.only and name in rows):
@@ -153,6 +190,7 @@ def main():
         write_json(rows, jpath)
         (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
     (out / ("lag_%s.md" % tag)).write_text(table(rows, a.dr))
+    plot(rows, out, tag, a.dr)
 
 
 if __name__ == "__main__":

@@ -329,6 +329,16 @@ def t_dambreak_integrators(rec):
         source(rec, "dambreak_integrators")
 
 
+def _dambreak_lag(key, dr):
+    def render(rec):
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("sph3d_bench_dambreak_lag", rec.root / "bench" / "dambreak_lag.py")
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        return mod.table(rec[key], dr).rstrip("\n") + source(rec, key)
+    return render
+
+
 def t_bench_throughput(rec):
     rows = []
     for k in ("bench_throughput_verlet", "bench_throughput", "bench_throughput_xeon"):
@@ -455,7 +465,9 @@ TABLES = {
     "parallel": t_parallel, "tank": t_tank, "hill-convergence": t_hill_convergence, "hill-stations": t_hill_stations,
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
-    "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators, "bench-throughput": t_bench_throughput,
+    "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
+    "dambreak-lag": _dambreak_lag("dambreak_lag", 0.04), "dambreak-lag-2p75": _dambreak_lag("dambreak_lag_2p75", 0.0275),
+    "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
     "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
 }
