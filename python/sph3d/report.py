@@ -83,8 +83,6 @@ GENERATED = {
         rec["dambreak_scan"], 0.04),
     "validation/dambreak_lag/lag_0p04.md": lambda root, rec: _script(root, "dambreak_lag").table(
         rec["dambreak_lag"], 0.04),
-    "validation/dambreak_lag/lag_0p0275.md": lambda root, rec: _script(root, "dambreak_lag").table(
-        rec["dambreak_lag_2p75"], 0.0275),
     "stability/map.md": _stability_md("stability"),
     "stability/map_verlet.md": _stability_md("stability_verlet"),
     "validation/poiseuille/disorder.md": _disorder_md("poiseuille_disorder"),

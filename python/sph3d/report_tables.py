@@ -466,7 +466,7 @@ TABLES = {
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
-    "dambreak-lag": _dambreak_lag("dambreak_lag", 0.04), "dambreak-lag-2p75": _dambreak_lag("dambreak_lag_2p75", 0.0275),
+    "dambreak-lag": _dambreak_lag("dambreak_lag", 0.04),
     "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
     "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
