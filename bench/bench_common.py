@@ -12,7 +12,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 
-from sph3d import data as data_file, lammps_log, provenance  # noqa: E402
+from sph3d import data as data_file, lammps_log, plots, provenance  # noqa: E402
 from sph3d.run import EXAMPLES, lmp_env, run_deck  # noqa: E402
 import lammps_sph_peer as peer  # noqa: E402
 
@@ -89,10 +89,7 @@ def write(out, name, res):
 
 
 def plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as p
-    return p
+    return plots.pyplot()
 
 
 def finish(fig, ax, path, ylabel, title, ticks=None, ticklabels=None, tickfont=7, legend=True):

@@ -31,6 +31,7 @@ sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(HERE))
 
 from dambreak_scan import figures  # noqa: E402
+from sph3d import plots  # noqa: E402
 from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
@@ -115,9 +116,7 @@ def table(rows, dr):
 def plot(rows, out, tag, dr):
     """OUT/lag_<tag>.png: each run's H2 and H4 lag against the spread's range, and the share of the
     releasable energy removed over time (from the energy files beside it)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     import numpy as np
     fig, ax = plt.subplots(1, 2, figsize=(13, 5))
     sp = spread(rows)
@@ -143,9 +142,7 @@ def plot(rows, out, tag, dr):
     ax[1].set_ylabel("energy removed / energy the collapse can release")
     ax[1].legend(fontsize=7)
     fig.suptitle("MARIN dam break, dr = %g m: the lag's candidates (bench/dambreak_lag.py)" % dr, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(out / ("lag_%s.png" % tag), dpi=90)
-    plt.close(fig)
+    plots.save(fig, out / ("lag_%s.png" % tag), dpi=90)
 
 
 def main():

@@ -29,6 +29,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 
+from sph3d import plots  # noqa: E402
 from sph3d.cases.dambreak import validate_dambreak  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
@@ -94,9 +95,7 @@ def table(rows, dr):
 
 
 def plot(rows, path, dr):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(12, 5))
     for name, r in rows.items():
         if "failed" in r:
@@ -111,9 +110,7 @@ def plot(rows, path, dr):
                      "the cores with other jobs)", fontsize=7)
         a.set_ylabel("%s RMS error over 0-6 s (m)" % key)
         a.set_title("%s, dr = %g m" % (key, dr), fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)
 
 
 def main():

@@ -27,6 +27,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 
+from sph3d import plots  # noqa: E402
 from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill  # noqa: E402
 from sph3d.validate import write_json  # noqa: E402
 
@@ -205,9 +206,7 @@ def table(rows):
 
 
 def plot(rows, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for name, r in rows.items():
         if "failed" in r:
@@ -221,9 +220,7 @@ def plot(rows, path):
                                                                     if "failed" not in r))
     ax.set_ylabel("mean station RMS of u - u_ref (U_b)")
     ax.set_title("periodic hill, 1,500 s, against OpenFOAM (dashed: the 3 % target)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)
 
 
 # the rows of in.hill's defaults at each dr (the convergence with dr, and the error against run time)
@@ -237,9 +234,7 @@ def convergence(rows, path_png):
                  key=lambda t: -t[0])
     if not cur:
         return
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     drs = np.array([c[0] for c in cur]) * 1e3
     mean = [c[2]["station_rms_mean_over_Ub"] for c in cur]
@@ -268,9 +263,7 @@ def convergence(rows, path_png):
     ax[2].legend(fontsize=8)
     fig.suptitle("periodic hill, in.hill's defaults, 1,500 s, against OpenFOAM (dotted: the 3 % target; bands: "
                  "the bubble's targets)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path_png, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path_png)
 
 
 def main():

@@ -29,7 +29,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d import lammps_log, provenance  # noqa: E402
+from sph3d import lammps_log, plots, provenance  # noqa: E402
 from sph3d.cases import dambreak, poiseuille  # noqa: E402
 from sph3d.run import EXAMPLES, run_deck  # noqa: E402
 
@@ -205,9 +205,7 @@ def table(res, path):
 
 
 def plot(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     cases = list(dict.fromkeys(c["case"] for c in res["cells"]))
     labels = list(dict.fromkeys(c["label"] for c in res["cells"]))
     fig, ax = plt.subplots(figsize=(1.2 + 0.55 * len(labels), 1.4 + 0.55 * len(cases)))
@@ -233,9 +231,7 @@ def plot(res, path):
     ax.set_yticklabels(cases, fontsize=8)
     ax.set_title("SPH3D stability map: max |rho/rho0 - 1| of the fluid (red: failed), one knob away from "
                  "the defaults, %s" % res["machine"]["date"], fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plots.save(fig, path, dpi=110)
 
 
 def main():

@@ -3,6 +3,8 @@ registers them for ``python3 -m sph3d validate CASE``)."""
 
 from pathlib import Path
 
+G = 9.81    # m/s^2: the decks' fix gravity
+
 
 def key_values(path):
     """The 'key value key value ...' line a deck prints into its .info file, as floats."""

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import analysis, dump, lammps_log, provenance
+from .. import analysis, dump, lammps_log, plots, provenance
 from ..run import EXAMPLES, run_deck
 
 
@@ -279,9 +279,7 @@ def series_from_files(res, base):
 
 
 def plot_dambreak(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     te, h2e, h4e = marin_heights()
     tpe, p1e, p2e = marin_pressures()
     s = res["_series"] if "_series" in res else series_from_files(res, res.get("_base", "."))
@@ -319,9 +317,7 @@ def plot_dambreak(res, path):
     ax[-1].set_xlabel("time (s)")
     fig.suptitle("SPH3D, MARIN dam break with a box, %d particles, %s, %s" % (
         res["particles"], res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)
 
 
 def headline(res, json_path, plot_path):

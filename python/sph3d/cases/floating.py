@@ -15,12 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import provenance
+from .. import plots, provenance
 from ..run import EXAMPLES, run_deck
-from . import key_values, run_size
+from . import G, key_values, run_size
 
 DECK = EXAMPLES / "floating" / "in.floating"
-G = 9.81
 
 FLOATING_SIZES = {
     "quick": {"runs": {"dr0.025": {"dr": 0.025, "tend": 4.0}}},
@@ -101,9 +100,7 @@ def validate_floating(size, workdir, nprocs=2):
 
 
 def plot_floating(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(figsize=(10, 5))
     for name, r in res["runs"].items():
         s = r["series"]
@@ -117,6 +114,4 @@ def plot_floating(res, path):
     ax.legend(fontsize=8)
     fig.suptitle("SPH3D, floating box (rho_b = 500), %s, %s" % (res["machine"]["date"], res["machine"]["cpu"]),
                  fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)

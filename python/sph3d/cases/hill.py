@@ -65,7 +65,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import dump, geometry, lammps_log
+from .. import dump, geometry, lammps_log, plots
 from ..run import EXAMPLES, run_deck
 from .hill_fields import (BANDS, H, STATIONS, UB, extrapolate_to_wall, floor_sums, layers_from_sums,
                           profile_change, reference_sign_change_at, roof_noslip, station_profiles,
@@ -245,9 +245,7 @@ def analyse_hill(wd, size, variables, nprocs, steps, wall_s, log):
 
 
 def plot_hill(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     ref, rprof = reference()
     fig, ax = plt.subplots(3, 1, figsize=(12, 11.5))
     x = np.linspace(0, geometry.HILL_L, 1000)
@@ -300,6 +298,4 @@ def plot_hill(res, path):
         ax[2].set_title("u/U_b, the last tenth's mean binned by dr (black: u = 0, the recirculation's edge)",
                         fontsize=9)
         fig.colorbar(im, ax=ax[2], shrink=0.6)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import analysis, lammps_log, provenance
+from .. import analysis, lammps_log, plots, provenance
 from ..run import EXAMPLES, run_deck
 
 
@@ -98,9 +98,7 @@ def validate_parallel(size, workdir, nprocs=4):
 
 
 def plot_parallel(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, r in res["runs"].items():
         g = np.maximum(np.array(r["growth_velocity"]), 1e-18)
@@ -113,6 +111,4 @@ def plot_parallel(res, path):
     ax[1].set_ylabel("speed-up over 1 rank (loop time)")
     ax[1].set_title("%d particles, %s cores" % (res["particles"], res["machine"]["cores"]))
     fig.suptitle("SPH3D parallel check, %s, %s" % (res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plots.save(fig, path, dpi=110)

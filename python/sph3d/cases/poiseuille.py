@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import analysis, lammps_log, provenance, reference
+from .. import analysis, lammps_log, plots, provenance, reference
 from ..run import EXAMPLES, run_deck
 
 
@@ -138,9 +138,7 @@ def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
 
 def plot_poiseuille(res, path):
     NU = res["nu"]
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(2, 2, figsize=(11, 8.5))
     zz = np.linspace(0, H, 201)
     F = reference.poiseuille_force(UB, H, NU)
@@ -175,6 +173,4 @@ def plot_poiseuille(res, path):
     a.set_title("error against run time"); a.legend(fontsize=8)
     fig.suptitle("SPH3D, 3-D channel Re = %g, %s, %s" % (res["Re"], res["machine"]["date"], res["machine"]["cpu"]),
                  fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plots.save(fig, path, dpi=110)

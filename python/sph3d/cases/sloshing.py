@@ -26,12 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import provenance
+from .. import plots, provenance
 from ..run import EXAMPLES, run_deck
-from . import key_values, run_size
+from . import G, key_values, run_size
 
 DECK = EXAMPLES / "sloshing" / "in.sloshing"
-G = 9.81
 
 SLOSHING_SIZES = {
     "quick": {"runs": {"small_dr0.02": {"dr": 0.02, "xp": 0.075}}},
@@ -117,9 +116,7 @@ def validate_sloshing(size, workdir, nprocs=2):
 
 
 def plot_sloshing(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     runs = res["runs"]
     fig, axs = plt.subplots(len(runs), 1, figsize=(10, 2.6 * len(runs)), sharex=True, squeeze=False)
     for ax, (name, r) in zip(axs[:, 0], runs.items()):
@@ -133,6 +130,4 @@ def plot_sloshing(res, path):
         ax.legend(fontsize=8, loc="upper right")
     axs[-1, 0].set_xlabel("time (s); dashed: the tank stops")
     fig.suptitle("SPH3D, sloshing tank, %s, %s" % (res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import provenance
+from .. import plots, provenance
 from ..run import EXAMPLES, run_deck
 
 
@@ -56,9 +56,7 @@ def validate_tank(size, workdir, nprocs=2):
 
 
 def plot_tank(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
     for name, r in res["runs"].items():
         s = r["series"]
@@ -72,6 +70,4 @@ def plot_tank(res, path):
     ax[0].legend(fontsize=8)
     fig.suptitle("SPH3D, water at rest, %.2f m deep, dr = %g m, %s, %s" % (
         res["depth"], res["dr"], res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)

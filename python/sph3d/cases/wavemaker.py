@@ -17,12 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import provenance
+from .. import plots, provenance
 from ..run import EXAMPLES, run_deck
-from . import key_values, run_size
+from . import G, key_values, run_size
 
 DECK = EXAMPLES / "wavemaker" / "in.wavemaker"
-G = 9.81
 
 WAVEMAKER_SIZES = {
     "quick": {"runs": {"T1.0_dr0.025": {"dr": 0.025, "period": 1.0}}},
@@ -100,9 +99,7 @@ def validate_wavemaker(size, workdir, nprocs=2):
 
 
 def plot_wavemaker(res, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     kd = np.linspace(0.2, 3.0, 200)
     ax[0].plot(kd, biesel(kd), "k-", lw=1, label="Biesel (linear theory)")
@@ -121,6 +118,4 @@ def plot_wavemaker(res, path):
     ax[1].set_ylabel("elevation at xg1 (mm)")
     ax[1].legend(fontsize=7)
     fig.suptitle("SPH3D, piston wave maker, %s, %s" % (res["machine"]["date"], res["machine"]["cpu"]), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    plots.save(fig, path)
