@@ -45,23 +45,8 @@ demo: build
 # the measured run times); results go to docs/validation/
 VSIZE ?= default
 validate: build
-	mkdir -p docs/validation/poiseuille docs/validation/parallel
-	$(PY) -W ignore -m sph3d validate poiseuille --size $(VSIZE) --forms monaghan \
-	  --json docs/validation/poiseuille/$(VSIZE)_monaghan.json --plot docs/validation/poiseuille/$(VSIZE)_monaghan.png & \
-	$(PY) -W ignore -m sph3d validate poiseuille --size $(VSIZE) --forms morris \
-	  --json docs/validation/poiseuille/$(VSIZE)_morris.json --plot docs/validation/poiseuille/$(VSIZE)_morris.png; wait
-	$(PY) -W ignore -m sph3d validate parallel --size $(VSIZE) --np 4 \
-	  --json docs/validation/parallel/$(VSIZE).json --plot docs/validation/parallel/$(VSIZE).png
-	mkdir -p docs/validation/tank docs/validation/hill docs/validation/dambreak
-	$(PY) -W ignore -m sph3d validate tank --size $(VSIZE) --np $(NP) \
-	  --json docs/validation/tank/$(VSIZE).json --plot docs/validation/tank/$(VSIZE).png
-	$(PY) -W ignore -m sph3d validate hill --size $(VSIZE) --np $(NP) \
-	  --json docs/validation/hill/$(VSIZE).json --plot docs/validation/hill/$(VSIZE).png
+	$(PY) -W ignore -m sph3d records --size $(VSIZE) --out docs/validation
 	$(PY) -W ignore bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 --np $(NP)
-	mkdir -p docs/validation/floating docs/validation/sloshing docs/validation/wavemaker
-	for c in floating sloshing wavemaker; do \
-	  $(PY) -W ignore -m sph3d validate $$c --size $(VSIZE) --np $(NP) \
-	    --json docs/validation/$$c/$(VSIZE).json --plot docs/validation/$$c/$(VSIZE).png || exit 1; done
 
 report:
 	$(PY) -m sph3d report

@@ -36,17 +36,27 @@ def validate(case, tmp_path, *extra):
 
 
 def test_validate_poiseuille_quick(tmp_path):
-    res, log = validate("poiseuille", tmp_path)
-    assert "particle-steps/s" in log  # progress was shown
-    m, g = res["summary"]["monaghan"], res["summary"]["morris"]
-    assert res["Re"] == pytest.approx(20.0)
+    """Through `python3 -m sph3d records` (make validate's command): the case's two runs of record, one
+    JSON and PNG per viscous form (Case.records), the figures of each within the bounds above."""
+    r = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "records", "--size", "quick", "--only",
+                        "poiseuille", "--out", str(tmp_path), "--workdir", str(tmp_path / "runs")],
+                       cwd=ROOT, env=env(), capture_output=True, text=True, timeout=1200)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "particle-steps/s" in r.stderr  # progress was shown
+    runs = {}
+    for form in ("monaghan", "morris"):
+        png = tmp_path / "poiseuille" / ("quick_%s.png" % form)
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        runs[form] = json.loads((tmp_path / "poiseuille" / ("quick_%s.json" % form)).read_text())
+        assert runs[form]["Re"] == pytest.approx(20.0) and list(runs[form]["summary"]) == [form]
+    m, g = runs["monaghan"]["summary"]["monaghan"], runs["morris"]["summary"]["morris"]
     assert m["l2"][-1] < 0.005 and g["l2"][-1] < 0.009
     assert m["l2"][0] > m["l2"][1] > m["l2"][2] and g["l2"][0] > g["l2"][1] > g["l2"][2]
     assert m["observed_order_l2"] > 1.5 and g["observed_order_l2"] > 1.0
     assert all(-0.09 < e < -0.03 for e in m["force_error"])    # the monaghan form's known bias
     assert all(abs(e) < 0.05 for e in g["force_error"])
     assert max(g["transient_l2"]) < 0.025 and max(m["transient_l2"]) < 0.04
-    for s in res["steady"]["morris"]:
+    for s in runs["morris"]["steady"]["morris"]:
         assert s["steady_change"] < 1e-3  # the run reached its steady state
 
 

@@ -1,6 +1,8 @@
 """Command line:
     /usr/bin/python3 -m sph3d validate CASE [--size quick|default|paper] [--np N] --json FILE --plot FILE
         [--workdir DIR]
+    /usr/bin/python3 -m sph3d records [--size default] [--np N] [--out docs/validation] [--only CASE ...]
+        (every case's runs of record, make validate)
     /usr/bin/python3 -m sph3d vtk DUMP OUTDIR [--eos RHO0 C0 GAMMA] [--every N]
     /usr/bin/python3 -m sph3d scene SCENE.toml -o scene.data [--deck in.scene]
     /usr/bin/python3 -m sph3d report [--check]    (the docs' tables from docs/results.json)"""
@@ -10,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .validate import CASES, write_json
+from .validate import CASES, run_records, write_json
 
 
 def main(argv=None):
@@ -27,6 +29,12 @@ def main(argv=None):
                    help="dambreak, hill: a deck variable to set (repeatable), e.g. --var avisc=0.01")
     v.add_argument("--forms", default="monaghan,morris",
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
+    r = sub.add_parser("records", help="run every case's runs of record (Case.records) into OUT/CASE/")
+    r.add_argument("--size", choices=["quick", "default", "paper"], default="default")
+    r.add_argument("--np", type=int, default=None, help="MPI ranks (default: each case's own)")
+    r.add_argument("--out", default="docs/validation")
+    r.add_argument("--only", nargs="*", choices=sorted(CASES), default=None)
+    r.add_argument("--workdir", default=None, help="where the runs go (default: a temporary folder)")
     w = sub.add_parser("vtk", help="convert a LAMMPS text dump to ParaView files (.vtu per frame, .pvd index)")
     w.add_argument("dump")
     w.add_argument("outdir")
@@ -47,6 +55,10 @@ def main(argv=None):
     if a.cmd == "scene":
         from .scene import main_scene
         return main_scene(a)
+    if a.cmd == "records":
+        for path in run_records(a.size, a.out, nprocs=a.np, only=a.only, workroot=a.workdir):
+            print("wrote %s" % path, file=sys.stderr)
+        return 0
     if a.cmd == "vtk":
         from .vtk import DumpError, dump_to_vtk
         try:
@@ -64,7 +76,7 @@ def main(argv=None):
     if a.var:
         if "var" not in case.options:
             ap.error("validate %s takes no --var (the cases that do: %s)"
-                     % (a.case, ", ".join(n for n, c in CASES.items() if "var" in c.options)))
+                     % (a.case, ", ".join(sorted(n for n, c in CASES.items() if "var" in c.options))))
         options["extra"] = dict(kv.split("=", 1) for kv in a.var)
     if "forms" in case.options:
         options["forms"] = a.forms.split(",")
