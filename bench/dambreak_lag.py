@@ -113,6 +113,30 @@ def table(rows, dr):
                                                    "the cores)\n")
 
 
+IMPACT = ("P1 5ms peak error", "P1 5ms peak time error", "P1 impulse error", "P1 mean 1-2.5 error")
+
+
+def impact_table(lag_rows, scan_rows, dr):
+    """The impact on P1 against each candidate: the lag study's runs (the spread, then the sound speed,
+    h/dr, the integrator, the gate, ...), then the 4-cm scan's dissipation rows (artificial viscosity alpha,
+    the density diffusion's form and delta; run before the impulse was recorded, so without it)."""
+    out = ["| source | run (dr = %g m) | P1 5-ms peak error | P1 peak time error | P1 impulse 0.38-0.5 s error "
+           "| P1 mean 1-2.5 s error |" % dr, "|---|---|---|---|---|---|"]
+    for src, rows in (("lag", lag_rows), ("scan", scan_rows)):
+        for name, r in rows.items():
+            if src == "scan" and name == "default":
+                continue    # the lag study's default is the same run's impact
+            f = r.get("figures", {})
+            if not all(f.get(k) is not None for k in ("P1 5ms peak error", "P1 5ms peak time error")):
+                out.append("| %s | %s | %s | | | |" % (src, name, "failed" if "failed" in r else "-"))
+                continue
+            cells = ["%+.0f %%" % (100 * f["P1 5ms peak error"]), "%+.3f s" % f["P1 5ms peak time error"],
+                     "-" if f.get("P1 impulse error") is None else "%+.0f %%" % (100 * f["P1 impulse error"]),
+                     "%+.0f %%" % (100 * f["P1 mean 1-2.5 error"])]
+            out.append("| %s | %s | %s |" % (src, name, " | ".join(cells)))
+    return "\n".join(out) + "\n"
+
+
 def plot(rows, out, tag, dr):
     """OUT/lag_<tag>.png: each run's H2 and H4 lag against the spread's range, and the share of the
     releasable energy removed over time (from the energy files beside it)."""

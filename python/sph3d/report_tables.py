@@ -329,12 +329,15 @@ def t_dambreak_integrators(rec):
         source(rec, "dambreak_integrators")
 
 
-def _dambreak_lag(key, dr):
+def _dambreak_lag(key, dr, impact_of=None):
+    """bench/dambreak_lag.py's lag table of rec[key]; with impact_of (the scan's key), its impact table."""
     def render(rec):
         import importlib.util
         spec = importlib.util.spec_from_file_location("sph3d_bench_dambreak_lag", rec.root / "bench" / "dambreak_lag.py")
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
+        if impact_of:
+            return mod.impact_table(rec[key], rec[impact_of], dr).rstrip("\n") + source(rec, key, impact_of)
         return mod.table(rec[key], dr).rstrip("\n") + source(rec, key)
     return render
 
@@ -467,6 +470,7 @@ TABLES = {
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
     "dambreak-lag": _dambreak_lag("dambreak_lag", 0.04),
+    "dambreak-impact": _dambreak_lag("dambreak_lag", 0.04, impact_of="dambreak_scan"),
     "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
     "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
