@@ -17,6 +17,13 @@ Asserted at dr = 2.5 cm (21,440 particles, 2 ranks):
 - a box of 1.5 times the density of water sinks and rests on the floor: its
   bottom within 0.1 dr of the floor's face (the contact wall's range is 0.5 dr;
   its weight pushes it 0.12 mm into it at 10^4 J/m^2), at rest;
+- two boxes in one fix rigid (bodystyle group), of densities 500 and 700 kg/m^3 in a 1.0 x 0.6 m tank,
+  with fix sph3d/dt's adaptive step: each comes to rest at its own Archimedes draft within 2 % of its
+  height (the same target and fit as the single box), with no fluid inside either. The waves each
+  one's heave sends to the other pitch them (measured: up to 4.5 mm of spread of a box's particle
+  heights, 0.9 degrees; the single box in its symmetric tank stays under 0.01 dr): physical, with no
+  reference here, so no bound on the tilt; the draft is read at the body's centre, which the pitch
+  does not move;
 - fix rigid on fluid particles is an error naming the fix and the group; fix rigid/small (which needs
   molecule IDs, absent from atom_style sph3d) is an error naming fix rigid instead."""
 
@@ -62,6 +69,19 @@ def test_eq13_boundary_densities_float_higher(tmp_path, half_density):
     r = floating.run_floating(tmp_path, nprocs=2, fit_from=0.5, dr=DR, tend=3.0, wallrho="continuity")
     assert r["draft_error_over_H"] < 0 and abs(r["draft_error_over_H"]) > abs(half_density["draft_error_over_H"]), (
         r["fit"], half_density["fit"])
+
+
+def test_two_bodies_in_one_fix_rigid_with_the_adaptive_step(tmp_path):
+    r = floating.run_floating(tmp_path, nprocs=2, fit_from=0.5, dr=DR, tend=3.0, bodies=2, Lx=1.0, Ly=0.6,
+                              adaptive=1)
+    assert "Gravity may not be correctly applied" not in Path(r["log"]).read_text()
+    assert "fix dt all sph3d/dt" in Path(r["log"]).read_text()
+    H = r["sides_m"][2]
+    for body, rhob in ((r, 500.0), (r["second_body"], 700.0)):
+        assert body["draft_archimedes_m"] == pytest.approx(rhob / 1000.0 * H)
+        assert abs(body["fit"]["eq"] - body["draft_archimedes_m"]) <= 0.02 * H, body["fit"]
+        assert body["fit"]["rms_residual"] < 0.1 * body["fit"]["amplitude"]
+        assert body["fluid_inside_max"] == 0
 
 
 def test_dense_box_rests_on_the_floor(tmp_path):

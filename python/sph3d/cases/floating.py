@@ -79,20 +79,34 @@ def run_floating(workdir, nprocs=2, fit_from=0.5, **variables):
            "period_open_water_s": float(2 * np.pi * np.sqrt(M / (1000.0 * G * A_b))),
            "fluid_inside_max": int(inside.max()), "tilt_max_m": float(tilt.max()),
            "series": {"t": t.tolist(), "draft": draft.tolist(), "zc": zc.tolist()}}
-    s = t >= fit_from
-    if info["rhob"] < 1000.0:
-        fit = heave_fit(t[s], draft[s])
-        out["fit"] = fit
-        out["draft_error_over_H"] = (fit["eq"] - deq) / bLz
-        out["period_over_hydrostatic"] = fit["period_s"] / out["period_hydrostatic_s"]
-        # the added mass that would give the measured period with the hydrostatic stiffness
-        out["added_mass_over_M"] = (fit["period_s"] / out["period_hydrostatic_s"]) ** 2 - 1.0
-    else:
-        last = t >= t[-1] - 0.5
-        bottom = zc[last] - 0.5 * bLz
-        out["rest_bottom_m"] = [float(bottom.min()), float(bottom.max())]
-        out["rest_speed_max"] = float(np.abs(vz[last]).max())
+    out.update(_rest(t, zc, draft, vz, fit_from, info["rhob"], deq, bLz, out["period_hydrostatic_s"]))
+    if (wd / "floating.heave2").is_file():    # bodies 2: the second box of the same fix rigid
+        info2 = key_values(wd / "floating.info2")
+        t2, zc2, _, draft2, vz2, tilt2, inside2 = np.loadtxt(wd / "floating.heave2", ndmin=2).T
+        M2, deq2 = info2["mass"], info2["deq"]
+        second = {"mass_kg": M2, "draft_archimedes_m": deq2, "draft_start_m": info2["d0"],
+                  "fluid_inside_max": int(inside2.max()), "tilt_max_m": float(tilt2.max()),
+                  "series": {"t": t2.tolist(), "draft": draft2.tolist(), "zc": zc2.tolist()}}
+        second.update(_rest(t2, zc2, draft2, vz2, fit_from, info2["rhob"], deq2, info2["bLz"],
+                            float(2 * np.pi * np.sqrt(M2 / k))))
+        out["second_body"] = second
     return out
+
+
+def _rest(t, zc, draft, vz, fit_from, rhob, deq, bLz, period_hydrostatic):
+    """Where a body comes to rest: a floating one's heave fitted after fit_from (its equilibrium draft
+    against Archimedes'), a sinking one's bottom and speed over the last 0.5 s."""
+    s = t >= fit_from
+    if rhob < 1000.0:
+        fit = heave_fit(t[s], draft[s])
+        return {"fit": fit, "draft_error_over_H": (fit["eq"] - deq) / bLz,
+                "period_over_hydrostatic": fit["period_s"] / period_hydrostatic,
+                # the added mass that would give the measured period with the hydrostatic stiffness
+                "added_mass_over_M": (fit["period_s"] / period_hydrostatic) ** 2 - 1.0}
+    last = t >= t[-1] - 0.5
+    bottom = zc[last] - 0.5 * bLz
+    return {"rest_bottom_m": [float(bottom.min()), float(bottom.max())],
+            "rest_speed_max": float(np.abs(vz[last]).max())}
 
 
 def validate_floating(size, workdir, nprocs=2):
