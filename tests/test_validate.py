@@ -191,10 +191,12 @@ def test_cases_options_follow_their_protocol(tmp_path):
     takes; an option the case does not take is an error naming the cases that do (before any run)."""
     from sph3d.validate import CASES
     assert CASES["parallel"].default_ranks() == 4 and CASES["poiseuille"].default_ranks() == 1
-    assert {n for n, c in CASES.items() if "var" in c.options} == {"dambreak", "hill"}
-    r = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "validate", "tank", "--size", "quick",
+    # every case takes deck variables but the serial/parallel check (its runs are its own comparison)
+    assert {n for n, c in CASES.items() if "var" not in c.options} == {"parallel"}
+    r = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "validate", "parallel", "--size", "quick",
                         "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--workdir",
                         str(tmp_path / "runs"), "--var", "dr=0.05"], cwd=ROOT, env=env(), capture_output=True,
                        text=True, timeout=120)
-    assert r.returncode == 2 and "validate tank takes no --var (the cases that do: dambreak, hill)" in r.stderr
+    assert r.returncode == 2 and "validate parallel takes no --var (the cases that do: dambreak, floating, hill, " \
+        "poiseuille, sloshing, tank, wavemaker)" in r.stderr, r.stderr
     assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())

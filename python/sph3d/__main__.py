@@ -26,7 +26,7 @@ def main(argv=None):
     v.add_argument("--plot", required=True)
     v.add_argument("--workdir", default=None, help="where the runs go (default: a temporary folder)")
     v.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
-                   help="dambreak, hill: a deck variable to set (repeatable), e.g. --var avisc=0.01")
+                   help="a deck variable to set (repeatable), e.g. --var integrator=verlet (every case but parallel)")
     v.add_argument("--forms", default="monaghan,morris",
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
     r = sub.add_parser("records", help="run every case's runs of record (Case.records) into OUT/CASE/")

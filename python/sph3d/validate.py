@@ -43,14 +43,14 @@ class Case:
 
 
 CASES = {c.name: c for c in (
-    Case("poiseuille", poiseuille.validate_poiseuille, poiseuille.plot_poiseuille, options=("forms",),
+    Case("poiseuille", poiseuille.validate_poiseuille, poiseuille.plot_poiseuille, options=("forms", "var"),
          records=(("monaghan", {"forms": ["monaghan"]}), ("morris", {"forms": ["morris"]}))),
     Case("parallel", parallel.validate_parallel, parallel.plot_parallel, ranks=4),
-    Case("tank", tank.validate_tank, tank.plot_tank, ranks="cores"),
+    Case("tank", tank.validate_tank, tank.plot_tank, ranks="cores", options=("var",)),
     Case("hill", hill.validate_hill, hill.plot_hill, ranks="cores", options=("var",)),
-    Case("floating", floating.validate_floating, floating.plot_floating, ranks="cores"),
-    Case("sloshing", sloshing.validate_sloshing, sloshing.plot_sloshing, ranks="cores"),
-    Case("wavemaker", wavemaker.validate_wavemaker, wavemaker.plot_wavemaker, ranks="cores"),
+    Case("floating", floating.validate_floating, floating.plot_floating, ranks="cores", options=("var",)),
+    Case("sloshing", sloshing.validate_sloshing, sloshing.plot_sloshing, ranks="cores", options=("var",)),
+    Case("wavemaker", wavemaker.validate_wavemaker, wavemaker.plot_wavemaker, ranks="cores", options=("var",)),
     Case("dambreak", dambreak.validate_dambreak, dambreak.plot_dambreak, ranks="cores", options=("var",),
          headline=dambreak.headline, records=()),
 )}

@@ -12,11 +12,15 @@ def key_values(path):
     return {w[k]: float(w[k + 1]) for k in range(0, len(w) - 1, 2)}
 
 
-def run_size(case, sizes, runner, size, workdir, nprocs, machine):
-    """The runs of one size of a case, each in workdir/CASE_SIZE_NAME: a JSON-ready dict."""
+def run_size(case, sizes, runner, size, workdir, nprocs, machine, extra=None):
+    """The runs of one size of a case, each in workdir/CASE_SIZE_NAME (with the deck variables extra
+    over each run's own): a JSON-ready dict."""
     if size not in sizes:
         raise SystemExit("validate %s: size %r is not one of %s" % (case, size, ", ".join(sizes)))
     out = {"case": case, "size": size, "ranks": nprocs, "machine": machine, "runs": {}}
+    if extra:
+        out["extra"] = dict(extra)
     for name, v in sizes[size]["runs"].items():
-        out["runs"][name] = runner(Path(workdir) / ("%s_%s_%s" % (case, size, name)), nprocs=nprocs, **v)
+        out["runs"][name] = runner(Path(workdir) / ("%s_%s_%s" % (case, size, name)), nprocs=nprocs,
+                                   **dict(v, **(extra or {})))
     return out

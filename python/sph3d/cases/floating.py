@@ -109,8 +109,9 @@ def _rest(t, zc, draft, vz, fit_from, rhob, deq, bLz, period_hydrostatic):
             "rest_speed_max": float(np.abs(vz[last]).max())}
 
 
-def validate_floating(size, workdir, nprocs=2):
-    return run_size("floating", FLOATING_SIZES, run_floating, size, workdir, nprocs, provenance.machine())
+def validate_floating(size, workdir, nprocs=2, extra=None):
+    return run_size("floating", FLOATING_SIZES, run_floating, size, workdir, nprocs, provenance.machine(),
+                    extra)
 
 
 def plot_floating(res, path):

@@ -64,14 +64,14 @@ def poiseuille_steady(workdir, N, form, NU, nprocs=1, tend=None, variables=None)
             "profile_z": zc.tolist(), "profile_u": vc.tolist()}
 
 
-def poiseuille_transient(workdir, N, form, NU, nprocs=1):
+def poiseuille_transient(workdir, N, form, NU, nprocs=1, variables=None):
     """Constant force from rest: L2 error against the series solution at
     t = 0.1, 0.5, 1, 2 viscous times (H/pi)^2/nu."""
     tv = reference.viscous_time(H, NU)
     wd = Path(workdir) / ("transient_%s_N%d" % (form, N))
     res = run_deck(EXAMPLES / "poiseuille" / "in.poiseuille", wd, nprocs=nprocs, tend=2 * tv,
                    variables={"N": N, **form_variables(form), "drive": "force", "tend": 2 * tv,
-                              "dumpdt": 0.1 * tv, "nu": NU})
+                              "dumpdt": 0.1 * tv, "nu": NU, **(variables or {})})
     u = analysis.universe(wd / "poiseuille.dump")
     F = reference.poiseuille_force(UB, H, NU)
     umax = 1.5 * UB
@@ -107,13 +107,13 @@ def steady_orders(runs, tol=1e-3):
     return out
 
 
-def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
+def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS, extra=None):
     cfg = POISEUILLE_SIZES[size]
     forms = tuple(forms)
     t0 = time.time()
     NU = cfg["nu"]
-    steady = {f: [poiseuille_steady(workdir, N, f, NU, nprocs) for N in cfg["N"]] for f in forms}
-    transient = {f: poiseuille_transient(workdir, cfg["transient_N"], f, NU, nprocs) for f in forms}
+    steady = {f: [poiseuille_steady(workdir, N, f, NU, nprocs, variables=extra) for N in cfg["N"]] for f in forms}
+    transient = {f: poiseuille_transient(workdir, cfg["transient_N"], f, NU, nprocs, variables=extra) for f in forms}
     summary = {}
     for f in forms:
         s = steady[f]
@@ -132,7 +132,7 @@ def validate_poiseuille(size, workdir, nprocs=1, forms=FORMS):
         "transient_N": cfg["transient_N"], "viscous_time": reference.viscous_time(H, NU),
         "particles": finest["particles"], "steps": finest["steps"],
         "wall_s": time.time() - t0,
-        "forms": list(forms), "summary": summary, "steady": steady, "transient": transient,
+        "forms": list(forms), "extra": dict(extra or {}), "summary": summary, "steady": steady, "transient": transient,
     }
 
 

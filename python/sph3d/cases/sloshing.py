@@ -111,8 +111,9 @@ def run_sloshing(workdir, nprocs=2, **variables):
     return out
 
 
-def validate_sloshing(size, workdir, nprocs=2):
-    return run_size("sloshing", SLOSHING_SIZES, run_sloshing, size, workdir, nprocs, provenance.machine())
+def validate_sloshing(size, workdir, nprocs=2, extra=None):
+    return run_size("sloshing", SLOSHING_SIZES, run_sloshing, size, workdir, nprocs, provenance.machine(),
+                    extra)
 
 
 def plot_sloshing(res, path):

@@ -25,18 +25,18 @@ TANK_RUNS = {"default": {}, "molteni": {"dform": "molteni"},
              "walls_hydro_no_ddiff": {"ddiff": 0.0, "startup": True}}
 
 
-def validate_tank(size, workdir, nprocs=2):
+def validate_tank(size, workdir, nprocs=2, extra=None):
     cfg = TANK_SIZES[size]
     exact = 1000.0 * 9.81 * TANK_D * np.array([1.0, 0.5, 0.5, 1.0])    # floor, side wall, interior, corner
     out = {"case": "tank", "size": size, "dr": cfg["dr"], "depth": TANK_D, "ranks": nprocs, "machine": provenance.machine(),
            "sensors": ["floor centre", "side wall x = 0 at mid-depth", "interior at mid-depth", "floor corner"],
-           "exact_Pa": exact.tolist(), "runs": {}}
+           "exact_Pa": exact.tolist(), "extra": dict(extra or {}), "runs": {}}
     for name, opts in TANK_RUNS.items():
         opts = dict(opts)
         tend = cfg["startup_tend"] if opts.pop("startup", False) else cfg["tend"]
         wd = Path(workdir) / ("tank_%s_%s" % (size, name))
         res = run_deck(EXAMPLES / "tank" / "in.tank", wd, nprocs=nprocs, tend=tend,
-                       variables=dict(opts, dr=cfg["dr"], tend=tend))
+                       variables=dict(opts, dr=cfg["dr"], tend=tend, **(extra or {})))
         a = np.loadtxt(wd / "tank.pressures", ndmin=2)
         rel = a[:, 1:5] / exact - 1.0
         n = len(a) // 10 * 10

@@ -94,8 +94,9 @@ def run_wavemaker(workdir, nprocs=2, **variables):
     return out
 
 
-def validate_wavemaker(size, workdir, nprocs=2):
-    return run_size("wavemaker", WAVEMAKER_SIZES, run_wavemaker, size, workdir, nprocs, provenance.machine())
+def validate_wavemaker(size, workdir, nprocs=2, extra=None):
+    return run_size("wavemaker", WAVEMAKER_SIZES, run_wavemaker, size, workdir, nprocs, provenance.machine(),
+                    extra)
 
 
 def plot_wavemaker(res, path):
