@@ -9,6 +9,8 @@
     /usr/bin/python3 bench/bench.py ab --libs LIB_A LIB_B [--rounds 6 --steps 300 --side-by-side]
                                                    # two builds on the same window (bench_ab.py)
     /usr/bin/python3 bench/bench.py history [--commits C ...] [--repeat 2]   # make bench-history
+    /usr/bin/python3 bench/bench.py bits --libs LIB_A LIB_B | --commits BASE [HEAD]
+                                                   # two builds give the same bits (bench_bits.py)
 
 Each part writes DIR/PART.json (and a PNG where it has a plot) with the date,
 the machine (lscpu model, cores), the compiler flags and the LAMMPS version;
@@ -30,6 +32,7 @@ import numpy as np
 
 from bench_common import DAMBREAK, ROOT, SIZES, finish, header, parse_loop, peer, plt, run_lmp, state, window, write  # noqa: E402
 from bench_ab import part_ab, part_history  # noqa: E402
+from bench_bits import part_bits  # noqa: E402
 from bench_accuracy import part_dambreak, part_hillpaper, part_papercase, part_poiseuille  # noqa: E402
 
 
@@ -312,7 +315,8 @@ def part_summary(cfg, work, out):
 PARTS = {"states": part_states, "throughput": part_throughput, "peer": part_peer, "skin": part_skin,
          "scaling": part_scaling, "memory": part_memory, "poiseuille": part_poiseuille,
          "dambreak": part_dambreak, "papercase": part_papercase, "hillpaper": part_hillpaper,
-         "summary": part_summary, "ab": part_ab, "history": part_history}
+         "summary": part_summary, "ab": part_ab, "history": part_history,
+         "bits": part_bits}
 ORDER = ["states", "peer", "throughput", "skin", "scaling", "memory", "poiseuille", "dambreak", "papercase",
          "summary"]
 
@@ -331,6 +335,7 @@ def main(argv=None):
     ap.add_argument("--side-by-side", action="store_true", help="ab: A and B at the same moment, a rank each")
     ap.add_argument("--commits", nargs="*", help="history: the commits (default: the pair loop's optimisations)")
     ap.add_argument("--repeat", type=int, default=2, help="history: rounds over the commits")
+    ap.add_argument("--cases", nargs="*", help="bits: some of its cases only (bench_bits.CASES)")
     a = ap.parse_args(argv)
     cfg = SIZES[a.size]
     out, work = Path(a.out), Path(a.work) / a.size
@@ -342,6 +347,8 @@ def main(argv=None):
             part_papercase(cfg, work, out, reuse=a.reuse_validation)
         elif name == "ab":
             part_ab(cfg, work, out, a.libs, rounds=a.rounds, steps=a.steps, side_by_side=a.side_by_side)
+        elif name == "bits":
+            part_bits(cfg, work, out, libs=a.libs, commits=a.commits, only=a.cases)
         elif name == "history":
             part_history(cfg, work, out, commits=a.commits, repeat=a.repeat)
         else:

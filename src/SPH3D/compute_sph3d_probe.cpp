@@ -22,7 +22,8 @@
    wall: the plain Shepard sum reads the fluid a kernel radius away (16 % low
    on the floor of a tank 0.3 m deep at dr = 2 cm, more at a stagnation
    point); in the interior the correction sums to about zero by symmetry.
-   0 when no fluid is within 2.5h.
+   0 when no fluid is within 2.5h. The carry is sph3d_boundary.h's, which
+   wallrho extrapolate uses too.
 
    Each rank sums its own particles; one MPI_Allreduce per evaluation. */
 
@@ -33,6 +34,7 @@
 #include "error.h"
 #include "force.h"
 #include "pair_sph3d.h"
+#include "sph3d_boundary.h"
 #include "sph3d_kernel.h"
 #include "update.h"
 
@@ -42,6 +44,8 @@
 
 using namespace LAMMPS_NS;
 using SPH3D::KernelM5;
+using SPH3D::carry_add;
+using SPH3D::carry_value;
 
 /* ---------------------------------------------------------------------- */
 
@@ -300,7 +304,7 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
 
   const double *press = pair->particle_pressure();
   const double *g = pair->gravity();
-  std::vector<double> sums(2 * points.size(), 0.0), all(sums.size());
+  std::vector<double> sums(3 * points.size(), 0.0), all(sums.size());    // the carry's sums (sph3d_boundary.h)
   // a bounding sphere per probe (its disc's radius + the support): most particles skip its points
   std::vector<double> reach(probes.size(), 0.0);
   for (size_t k = 0; k < probes.size(); k++) reach[k] = (0.5 * probes[k].disc + cut) * (0.5 * probes[k].disc + cut);
@@ -329,17 +333,15 @@ void ComputeSPH3DProbe::pressures(std::vector<double> &out)
       const double dx = x[i][0] - p.x, dy = x[i][1] - p.y, dzz = x[i][2] - p.z;
       const double r2 = dx * dx + dy * dy + dzz * dzz;
       if (r2 >= cut2) continue;
-      const double w = vol * KernelM5::W(std::sqrt(r2), h);
-      // p_b + rho_b g.(r_s - r_b), r_s - r_b = -(dx, dy, dzz)
-      sums[2 * k] += w * (press[i] - rho[i] * (ge[0] * dx + ge[1] * dy + ge[2] * dzz));
-      sums[2 * k + 1] += w;
+      // p_b + rho_b (g - a_b).(r_s - r_b), r_s - r_b = -(dx, dy, dzz)
+      carry_add(&sums[3 * k], vol * KernelM5::W(std::sqrt(r2), h), press[i], rho[i], ge, -dx, -dy, -dzz);
     }
   }
   MPI_Allreduce(sums.data(), all.data(), (int) sums.size(), MPI_DOUBLE, MPI_SUM, world);
   // a probe reads its points' mean (weights w); a point with no fluid within 2.5h reads 0 (a dry sensor)
   std::vector<double> num(probes.size(), 0.0), den(probes.size(), 0.0);
   for (size_t k = 0; k < points.size(); k++) {
-    const double pk = (all[2 * k + 1] > 0.0) ? all[2 * k] / all[2 * k + 1] : 0.0;
+    const double pk = (all[3 * k] > 0.0) ? carry_value(&all[3 * k]) : 0.0;
     num[points[k].probe] += points[k].w * pk;
     den[points[k].probe] += points[k].w;
   }

@@ -4,6 +4,7 @@
    the step order is in pair_sph3d.h and docs/design.md. */
 
 #include "pair_sph3d.h"
+#include "sph3d_boundary.h"
 #include "sph3d_simd.h"
 
 #include "atom.h"
@@ -276,12 +277,12 @@ double PairSPH3D::init_one(int i, int j)
   if (kind[i] == FLUID && kind[j] == FLUID) nu_ij = 0.5 * (par.nu[i] + par.nu[j]);
   else if (kind[i] == FLUID) nu_ij = par.nu[i];
   else if (kind[j] == FLUID) nu_ij = par.nu[j];
-  const double nu_visc = (par.wall_slip && (kind[i] != FLUID || kind[j] != FLUID)) ? 0.0 : nu_ij;    // wall slip
+  const double nu_visc = wall_viscosity(par, i, j, nu_ij);    // wall slip (sph3d_boundary.h)
   // 2 alpha cbar h (the 2 of 1/rhobar), and 2 delta h cbar between fluids only
   const double cbar = 0.5 * (par.c0[i] + par.c0[j]);
-  // wallpull no: the pressure term of a fluid-boundary pair is floored at 0 (a push only)
-  const bool nopull = par.wall_nopull && (kind[i] == FLUID) != (kind[j] == FLUID);
-  const ForceCoeffs c = {par.kvisc * nu_visc, nu_visc, 2.0 * par.avisc * cbar * par.h, nopull ? 0.0 : -HUGE_VAL};
+  // wallpull no: the pressure term of a fluid-boundary pair floored at 0 (sph3d_boundary.h)
+  const ForceCoeffs c = {par.kvisc * nu_visc, nu_visc, 2.0 * par.avisc * cbar * par.h,
+                         wall_pressure_floor(par, i, j)};
   const double dd = (kind[i] == FLUID && kind[j] == FLUID) ? 2.0 * par.ddiff * par.h * cbar : 0.0;
   const int n1 = atom->ntypes + 1;
   fcoeff[i * n1 + j] = fcoeff[j * n1 + i] = c;

@@ -8,6 +8,7 @@
      pair_sph3d_continuity.cpp  Eq. (7) (and Eq. 13), the density update, rho/drho communication
      pair_sph3d_force.cpp       Eq. (2) per particle, Eq. (8), the table of force loops
      pair_sph3d_transport.cpp   transport P_b: the transport velocity and its terms
+     sph3d_boundary.*           the walls: slip, pull, the density floors, wallrho extrapolate
      sph3d_pair_terms.h         the terms of one pair (W'(r)/r, Eq. 7, Eq. 8)
      sph3d_half_list.*          SPH3D's own fluid-centred half list
      sph3d_simd.*               the hot inner loops on the vector path picked at run time
@@ -109,9 +110,11 @@ class PairSPH3D : public Pair {
   std::vector<double> rho_floor;             // per type: the floors of update_density (init_style)
   std::vector<double> warn_lo, warn_hi, hard_lo, hard_hi;    // per type: densitybound's densities
   int warned_density;       // the densitybound warning given this run
+  // the walls and the density limits (sph3d_boundary.cpp): the floors and bounds per type, set by init_style
+  void set_density_floors();
   void density_beyond_bound(int i);
   // wallrho extrapolate: the boundary particles' densities from the fluid around them
-  std::vector<double> wsum;    // per particle (owned + ghost): sum W, sum p W, sum rho g.(r_b - r_f) W
+  std::vector<double> wsum;    // per particle (owned + ghost): the hydrostatic carry's sums (sph3d_boundary.h)
   int reverse_stage;           // what pack/unpack_reverse_comm carry: 0 drho, 1 wsum, 2 tforce
   int forward_stage = 0;       // what pack/unpack_forward_comm carry: 0 rho, 1 transport's du
   std::vector<int> bpairs;     // the own list's (boundary, fluid) pairs, and the build they are of
@@ -188,7 +191,6 @@ class PairSPH3D : public Pair {
   // init_style's parts (pair_sph3d_init.cpp)
   void allocate();
   void check_spacing();
-  void set_density_floors();
   double lattice_kvisc();
   void find_gravity();
   int foreign_exclusions();

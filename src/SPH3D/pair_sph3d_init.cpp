@@ -175,50 +175,6 @@ void PairSPH3D::check_spacing()
 }
 
 /* ----------------------------------------------------------------------
-   the density floors of update_density: rho0 on boundary types (unless
-   walltension yes); on fluid types, unless cavitation none, the density at
-   which Eq. (2) gives p = P (cavitation P, or by default the vapour pressure
-   or half the EOS's limit, the higher). And the bounds of densitybound on fluid types.
-------------------------------------------------------------------------- */
-
-void PairSPH3D::set_density_floors()
-{
-  const int n1 = atom->ntypes + 1;
-  rho_floor.assign(n1, -HUGE_VAL);
-  warn_lo.assign(n1, -HUGE_VAL);
-  hard_lo.assign(n1, -HUGE_VAL);
-  warn_hi.assign(n1, HUGE_VAL);
-  hard_hi.assign(n1, HUGE_VAL);
-  warned_density = 0;
-  for (int i = 1; i <= atom->ntypes; i++) {
-    if (is_fluid(i)) {    // densitybound W H
-      warn_lo[i] = par.rho0[i] * (1.0 - par.dbound_warn);
-      warn_hi[i] = par.rho0[i] * (1.0 + par.dbound_warn);
-      if (par.dbound_hard > 0.0) {
-        hard_lo[i] = par.rho0[i] * (1.0 - par.dbound_hard);
-        hard_hi[i] = par.rho0[i] * (1.0 + par.dbound_hard);
-      }
-    }
-    if (!is_fluid(i)) {
-      if (!par.wall_tension) rho_floor[i] = par.rho0[i];
-    } else if (par.has_cavitation) {
-      // the default: the vapour pressure, or half the EOS's limit p_b - B where that is higher
-      const double P = par.has_cavitation == 1 ? par.cavitation
-                                               : std::max(CAVITATION_VAPOUR, eos[i].pb - 0.5 * eos[i].B);
-      const double s = 1.0 + (P - eos[i].pb) / eos[i].B;
-      if (!(s > 0.0) || P > eos[i].pb)
-        error->all(FLERR, "pair_style sph3d: cavitation pressure {} must lie in ({:.6g}, {:.6g}] for fluid "
-                   "type {} (the pressures of Eq. 2 from rho -> 0 to rho0)", P, eos[i].pb - eos[i].B,
-                   eos[i].pb, i);
-      rho_floor[i] = eos[i].density(P);    // Eq. (2) inverted
-      if (comm->me == 0)
-        utils::logmesg(lmp, "pair sph3d: cavitation at p = {:.6g}: fluid type {} held at rho >= {:.6g}\n", P, i,
-                       rho_floor[i]);
-    }
-  }
-}
-
-/* ----------------------------------------------------------------------
    kvisc lattice: the K that makes the viscous term of Eq. (8) exact for a
    quadratic velocity on the scene's lattice. For u_x = y^2 (nu lap u_x =
    2 nu) at a particle of a simple cubic lattice of spacing dr, the term sums

@@ -129,12 +129,9 @@ void PairSPH3D::transport_terms(const PairList &L, int mode)
     auto pair = [&](int j, double dx, double dy, double dz, double dwr) {
       const double mij = mi * mass[type[j]], irj = irho[j];
       const double *const uj = va + 3 * j, *const duj = du + 3 * j;
-      // the uniform pressure P_b through Eq. (8)'s pressure term: a central force
-      const double fpb = -mij * pb2 * iri * irj * dwr;
-      // the transport term: m_a m_b [u_a (du_a.grad)/rho_a + u_b (du_b.grad)/rho_b]
-      const double si = mij * dwr * (dui[0] * dx + dui[1] * dy + dui[2] * dz) * iri;
-      const double sj = mij * dwr * (duj[0] * dx + duj[1] * dy + duj[2] * dz) * irj;
-      const double tx = si * ui[0] + sj * uj[0], ty = si * ui[1] + sj * uj[1], tz = si * ui[2] + sj * uj[2];
+      // the uniform pressure's force fpb r_ab and the transport term t (sph3d_pair_terms.h)
+      double fpb, tx, ty, tz;
+      transport_pair(dx, dy, dz, dwr, mij, iri, irj, ui, uj, dui, duj, pb2, fpb, tx, ty, tz);
       fa[3 * i] += tx;
       fa[3 * i + 1] += ty;
       fa[3 * i + 2] += tz;

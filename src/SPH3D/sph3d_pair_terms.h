@@ -118,6 +118,26 @@ static inline void pair_force(double dx, double dy, double dz, double dvx, doubl
   }
 }
 
+/* transport P_b (after Adami, Hu and Adams 2013; pair_sph3d_transport.cpp has
+   the step): the two terms of the pair (a,b) with du = u~ - u, mij = m_a m_b,
+   iri = 1/rho_a, irj = 1/rho_b, pb2 = 2 P_b.
+     fpb: the uniform pressure P_b through Eq. (8)'s pressure term, a central
+          force on a, fpb r_ab (F_b of the next step's du)
+     t:   the transport term, the divergence of rho u (u~ - u) on a,
+          m_a m_b [u_a (du_a . grad_a w_ab)/rho_a + u_b (du_b . grad_a w_ab)/rho_b]
+   Both are minus themselves for (b,a): momentum is conserved. */
+static inline void transport_pair(double dx, double dy, double dz, double dwr, double mij, double iri, double irj,
+                                  const double *ui, const double *uj, const double *dui, const double *duj,
+                                  double pb2, double &fpb, double &tx, double &ty, double &tz)
+{
+  fpb = -mij * pb2 * iri * irj * dwr;
+  const double si = mij * dwr * (dui[0] * dx + dui[1] * dy + dui[2] * dz) * iri;
+  const double sj = mij * dwr * (duj[0] * dx + duj[1] * dy + duj[2] * dz) * irj;
+  tx = si * ui[0] + sj * uj[0];
+  ty = si * ui[1] + sj * uj[1];
+  tz = si * ui[2] + sj * uj[2];
+}
+
 }    // namespace SPH3D
 
 #endif

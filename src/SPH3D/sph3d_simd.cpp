@@ -190,14 +190,12 @@ __attribute__((noinline, target("avx512f,avx512vl"))) void dwr_rr_avx512(SPH3D_D
 typedef void (*DwrRrFn)(int, const double *, const double *, const double *, double *, double *,
                         const PairConstants &);
 
-template <DwrRrFn DWR>
-SPH3D_INLINE int within_scalar(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
-                               const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr,
-                               double *rr)
+// entries jj0 .. jnum-1 of a row, each written at n and kept (n advanced) when within the support;
+// returns the new n (the scalar selection, and the vector paths' tail)
+SPH3D_INLINE int keep_within(const int *jlist, int jj0, int jnum, const double *xa, double xi, double yi, double zi,
+                             double cut2, int *sj, double *dx, double *dy, double *dz, int n)
 {
-  const double cut2 = kc.cut2;
-  int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
+  for (int jj = jj0; jj < jnum; jj++) {
     const int j = jlist[jj];
     const double ddx = xi - xa[3 * j], ddy = yi - xa[3 * j + 1], ddz = zi - xa[3 * j + 2];
     sj[n] = j;
@@ -206,6 +204,15 @@ SPH3D_INLINE int within_scalar(const int *jlist, int jnum, const double *xa, dou
     dz[n] = ddz;
     n += ddx * ddx + ddy * ddy + ddz * ddz < cut2;
   }
+  return n;
+}
+
+template <DwrRrFn DWR>
+SPH3D_INLINE int within_scalar(const int *jlist, int jnum, const double *xa, double xi, double yi, double zi,
+                               const PairConstants &kc, int *sj, double *dx, double *dy, double *dz, double *dwr,
+                               double *rr)
+{
+  const int n = keep_within(jlist, 0, jnum, xa, xi, yi, zi, kc.cut2, sj, dx, dy, dz, 0);
   DWR(n, dx, dy, dz, dwr, rr, kc);
   return n;
 }
@@ -268,15 +275,7 @@ __attribute__((target("avx2"))) int within_avx2(const int *jlist, int jnum, cons
     _mm_storeu_si128((__m128i *) (sj + n), _mm256_castsi256_si128(jp));
     n += __builtin_popcount((unsigned) m);
   }
-  for (; jj < jnum; jj++) {
-    const int j = jlist[jj];
-    const double ddx = xi - xa[3 * j], ddy = yi - xa[3 * j + 1], ddz = zi - xa[3 * j + 2];
-    sj[n] = j;
-    dx[n] = ddx;
-    dy[n] = ddy;
-    dz[n] = ddz;
-    n += ddx * ddx + ddy * ddy + ddz * ddz < kc.cut2;
-  }
+  n = keep_within(jlist, jj, jnum, xa, xi, yi, zi, kc.cut2, sj, dx, dy, dz, n);
   dwr_rr_avx2(n, dx, dy, dz, dwr, rr, kc);
   return n;
 }
@@ -456,6 +455,14 @@ int SPH3D::simd_parse(const char *s)
   return -1;
 }
 
+// the function of a path: the widest one built that the path allows (the x86 paths exist only on x86)
+#if SPH3D_X86
+#define SPH3D_PICK(path, name) \
+  ((path) == SIMD_AVX512 ? &name##_avx512 : (path) == SIMD_AVX2 ? &name##_avx2 : &name##_portable)
+#else
+#define SPH3D_PICK(path, name) (&name##_portable)
+#endif
+
 ContinuityRowFn SPH3D::continuity_row(int path, int dd)
 {
   static const ContinuityRowFn portable[3] = {&row_portable<0>, &row_portable<1>, &row_portable<2>};
@@ -470,27 +477,15 @@ ContinuityRowFn SPH3D::continuity_row(int path, int dd)
 
 ForceGeometryFn SPH3D::force_geometry(int path)
 {
-#if SPH3D_X86
-  if (path == SIMD_AVX512) return &geometry_avx512;
-  if (path == SIMD_AVX2) return &geometry_avx2;
-#endif
-  return &geometry_portable;
+  return SPH3D_PICK(path, geometry);
 }
 
 SupportGeometryFn SPH3D::support_geometry(int path)
 {
-#if SPH3D_X86
-  if (path == SIMD_AVX512) return &within_avx512;
-  if (path == SIMD_AVX2) return &within_avx2;
-#endif
-  return &within_portable;
+  return SPH3D_PICK(path, within);
 }
 
 ScanRowFn SPH3D::scan_row(int path)
 {
-#if SPH3D_X86
-  if (path == SIMD_AVX512) return &scan_avx512;
-  if (path == SIMD_AVX2) return &scan_avx2;
-#endif
-  return &scan_portable;
+  return SPH3D_PICK(path, scan);
 }
