@@ -260,9 +260,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const int itype = type[i];
-    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
-    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
-    const double mi = mass[itype], pi = prs[i], iri = irho[i], rhoi = rho[i];
+    const ParticleA a(xa, va, i, mass[itype], prs, irho, rho);
     const ForceCoeffs *const c_i = &fcoeff[itype * n1];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     const int *const jlist = L.firstneigh[i];
@@ -271,9 +269,9 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
     auto pair = [&](int j, double dx, double dy, double dz, double dwr) {
       np++;
       const int jtype = type[j];
-      const double dvx = vxi - va[3 * j], dvy = vyi - va[3 * j + 1], dvz = vzi - va[3 * j + 2];
+      const double dvx = a.vx - va[3 * j], dvy = a.vy - va[3 * j + 1], dvz = a.vz - va[3 * j + 2];
       double fx, fy, fz, fpair;
-      pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, dwr, mi, mass[jtype], pi, prs[j], iri, irho[j], rhoi, rho[j],
+      pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, dwr, a.m, mass[jtype], a.p, prs[j], a.ir, irho[j], a.rho, rho[j],
                            c_i[jtype], kc.eta2, fx, fy, fz, fpair);
       fxi += fx;
       fyi += fy;
@@ -288,7 +286,7 @@ template <int LIST, int EVFLAG, int VISC, int AV> void PairSPH3D::force_loop(con
     };
     // OWN_SUPPORT: the entries the continuity loop of this step found within the support (a bit each)
     support_pairs(LIST == OWN_SUPPORT ? support.mask.data() + support.first[ii] : nullptr, geometry, jlist, jnum,
-                  xa, xi, yi, zi, kc, gj, gx, gy, gz, gw, pair);
+                  xa, a.x, a.y, a.z, kc, gj, gx, gy, gz, gw, pair);
     fa[3 * i] += fxi;
     fa[3 * i + 1] += fyi;
     fa[3 * i + 2] += fzi;

@@ -99,9 +99,7 @@ template <int LIST, int EVFLAG, int VISC, int AV, int DD> void PairSPH3D::fused_
   for (int ii = 0; ii < L.inum; ii++) {
     const int i = L.ilist[ii];
     const int itype = type[i];
-    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2];
-    const double vxi = va[3 * i], vyi = va[3 * i + 1], vzi = va[3 * i + 2];
-    const double mi = mass[itype], pi = prs[i], iri = irho[i], rhoi = rho[i];
+    const ParticleA a(xa, va, i, mass[itype], prs, irho, rho);
     const double ki = (DD == DD_FOURTAKAS) ? kk[i] : 0.0;
     const ForceCoeffs *const c_i = &fcoeff[itype * n1];
     const double *const dd_i = &ddiff_pref[itype * n1];
@@ -112,13 +110,13 @@ template <int LIST, int EVFLAG, int VISC, int AV, int DD> void PairSPH3D::fused_
       np++;
       const int jtype = type[j];
       const double mj = mass[jtype];
-      const double dvx = vxi - va[3 * j], dvy = vyi - va[3 * j + 1], dvz = vzi - va[3 * j + 2];
+      const double dvx = a.vx - va[3 * j], dvy = a.vy - va[3 * j + 1], dvz = a.vz - va[3 * j + 2];
       const double ur = dvx * dx + dvy * dy + dvz * dz;
       const double hyd = (DD == DD_FOURTAKAS) ? 0.5 * (ki + kk[j]) * (g[0] * dx + g[1] * dy + g[2] * dz) : 0.0;
       double dri, drj;
-      density_rates<DD>(ur, dwr, rr, mi, mj, rhoi, rho[j], iri, irho[j], dd_i[jtype], hyd, dri, drj);    // Eq. (7)
+      density_rates<DD>(ur, dwr, rr, a.m, mj, a.rho, rho[j], a.ir, irho[j], dd_i[jtype], hyd, dri, drj);    // Eq. (7)
       double fx, fy, fz, fpair;
-      pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, dwr, mi, mj, pi, prs[j], iri, irho[j], rhoi, rho[j],
+      pair_force<VISC, AV>(dx, dy, dz, dvx, dvy, dvz, dwr, a.m, mj, a.p, prs[j], a.ir, irho[j], a.rho, rho[j],
                            c_i[jtype], kc.eta2, fx, fy, fz, fpair);    // Eq. (8)
       drhoi += dri;
       fxi += fx;
@@ -134,10 +132,10 @@ template <int LIST, int EVFLAG, int VISC, int AV, int DD> void PairSPH3D::fused_
       if (EVFLAG) tally_pair<LIST, VISC>(i, j, nlocal, fx, fy, fz, fpair, dx, dy, dz);
     };
     if (own) {
-      const int n = within(jlist, jnum, xa, xi, yi, zi, kc, gj, gx, gy, gz, gw, gr);
+      const int n = within(jlist, jnum, xa, a.x, a.y, a.z, kc, gj, gx, gy, gz, gw, gr);
       for (int k = 0; k < n; k++) pair(gj[k], gx[k], gy[k], gz[k], gw[k], gr[k]);
     } else {
-      within_pairs(jlist, jnum, xa, xi, yi, zi, kc, pair);    // LAMMPS's lists: the distance test per entry
+      within_pairs(jlist, jnum, xa, a.x, a.y, a.z, kc, pair);    // LAMMPS's lists: the distance test per entry
     }
     drho[i] += drhoi;
     fa[3 * i] += fxi;

@@ -78,6 +78,18 @@ static inline void density_rates(double ur, double dwr, double rsq_reg, double m
   }
 }
 
+// particle a of a pair loop as its terms read it: r_a, u_a, m_a, p_a, 1/rho_a, rho_a (the force loop and
+// the one-traversal loop load it once per row)
+struct ParticleA {
+  double x, y, z, vx, vy, vz, m, p, ir, rho;
+  ParticleA(const double *xa, const double *va, int i, double mass, const double *prs, const double *irho,
+            const double *rhoa) :
+      x(xa[3 * i]), y(xa[3 * i + 1]), z(xa[3 * i + 2]), vx(va[3 * i]), vy(va[3 * i + 1]), vz(va[3 * i + 2]),
+      m(mass), p(prs[i]), ir(irho[i]), rho(rhoa[i])
+  {
+  }
+};
+
 // the per-type-pair coefficients of the force terms
 struct ForceCoeffs {
   double kvnu;    // K nu_ab (viscosity monaghan)

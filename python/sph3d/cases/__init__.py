@@ -12,12 +12,13 @@ def key_values(path):
     return {w[k]: float(w[k + 1]) for k in range(0, len(w) - 1, 2)}
 
 
-def run_size(case, sizes, runner, size, workdir, nprocs, machine, extra=None):
+def run_size(case, sizes, runner, size, workdir, nprocs, extra=None):
     """The runs of one size of a case, each in workdir/CASE_SIZE_NAME (with the deck variables extra
-    over each run's own): a JSON-ready dict."""
+    over each run's own): a JSON-ready dict with this machine's provenance."""
+    from .. import provenance
     if size not in sizes:
         raise SystemExit("validate %s: size %r is not one of %s" % (case, size, ", ".join(sizes)))
-    out = {"case": case, "size": size, "ranks": nprocs, "machine": machine, "runs": {}}
+    out = {"case": case, "size": size, "ranks": nprocs, "machine": provenance.machine(), "runs": {}}
     if extra:
         out["extra"] = dict(extra)
     for name, v in sizes[size]["runs"].items():

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import plots, provenance
+from .. import plots
 from ..run import EXAMPLES, run_deck
 from . import G, key_values, run_size
 
@@ -110,8 +110,7 @@ def _rest(t, zc, draft, vz, fit_from, rhob, deq, bLz, period_hydrostatic):
 
 
 def validate_floating(size, workdir, nprocs=2, extra=None):
-    return run_size("floating", FLOATING_SIZES, run_floating, size, workdir, nprocs, provenance.machine(),
-                    extra)
+    return run_size("floating", FLOATING_SIZES, run_floating, size, workdir, nprocs, extra)
 
 
 def plot_floating(res, path):

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import plots, provenance
+from .. import plots
 from ..run import EXAMPLES, run_deck
 from . import G, key_values, run_size
 
@@ -112,8 +112,7 @@ def run_sloshing(workdir, nprocs=2, **variables):
 
 
 def validate_sloshing(size, workdir, nprocs=2, extra=None):
-    return run_size("sloshing", SLOSHING_SIZES, run_sloshing, size, workdir, nprocs, provenance.machine(),
-                    extra)
+    return run_size("sloshing", SLOSHING_SIZES, run_sloshing, size, workdir, nprocs, extra)
 
 
 def plot_sloshing(res, path):

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import plots, provenance
+from .. import plots
 from ..run import EXAMPLES, run_deck
 from . import G, key_values, run_size
 
@@ -95,8 +95,7 @@ def run_wavemaker(workdir, nprocs=2, **variables):
 
 
 def validate_wavemaker(size, workdir, nprocs=2, extra=None):
-    return run_size("wavemaker", WAVEMAKER_SIZES, run_wavemaker, size, workdir, nprocs, provenance.machine(),
-                    extra)
+    return run_size("wavemaker", WAVEMAKER_SIZES, run_wavemaker, size, workdir, nprocs, extra)
 
 
 def plot_wavemaker(res, path):
