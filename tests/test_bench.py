@@ -101,3 +101,27 @@ def test_skin_and_error_runtime_fields(bench_out):
     assert positive(pc["wall_s"]) and pc["steps"] > 0 and pc["checks"]["fluid_count_min"] > 0
     table = (bench_out / "summary.md").read_text()
     assert table.count("\n|") >= 10 and "LAMMPS SPH package" in table
+
+
+def test_bits_sees_the_same_build_as_the_same_and_one_ulp_as_a_difference(tmp_path):
+    """bench.py bits (two builds bit for bit on the example decks): the same library twice gives the same
+    bits in every run (the tank at rest, both integrators, 1 and 2 ranks: a run is deterministic for its
+    rank count), and its comparison reports a final state that differs in one value by one ulp."""
+    import numpy as np
+    lib = ROOT / "build" / "libsph3d.so"
+    out, work = tmp_path / "out", tmp_path / "work"
+    p = subprocess.run([sys.executable, "-W", "ignore", str(ROOT / "bench" / "bench.py"), "bits", "--libs", str(lib),
+                        str(lib), "--cases", "tank", "--out", str(out), "--work", str(work)], env=env(),
+                       capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    r = json.loads((out / "bits.json").read_text())
+    assert r["all_same"] and len(r["runs"]) == 4
+    assert all(run["particles"] > 1000 and "tank.pressures" in run["outputs"] for run in r["runs"])
+    sys.path.insert(0, str(ROOT / "bench"))
+    import bench_bits
+    from sph3d import dump
+    fr = dump.frame(work / "full" / "bits" / "A" / "tank_euler_1" / "final.dump")
+    other = dict(fr, data=fr["data"].copy())
+    other["data"][5, 3] = np.nextafter(other["data"][5, 3], np.inf)    # one particle's z, one ulp
+    same, diff, same_thermo, files = bench_bits.compare((fr, ["1 2"], {"f": b"x"}), (other, ["1 2"], {"f": b"y"}))
+    assert not same and 0.0 < diff < 1e-12 and same_thermo and files == ["f"]
