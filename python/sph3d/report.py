@@ -83,6 +83,7 @@ GENERATED = {
         rec["dambreak_scan"], 0.04),
     "validation/dambreak_lag/lag_0p04.md": lambda root, rec: _script(root, "dambreak_lag").table(
         rec["dambreak_lag"], 0.04),
+    "validation/integrators/quick.md": lambda root, rec: _script(root, "integrators").table(rec["integrators_quick"]),
     "stability/map.md": _stability_md("stability"),
     "stability/map_verlet.md": _stability_md("stability_verlet"),
     "validation/poiseuille/disorder.md": _disorder_md("poiseuille_disorder"),

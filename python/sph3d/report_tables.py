@@ -329,16 +329,14 @@ def t_dambreak_integrators(rec):
         source(rec, "dambreak_integrators")
 
 
-def _dambreak_lag(key, dr, impact_of=None):
-    """bench/dambreak_lag.py's lag table of rec[key]; with impact_of (the scan's key), its impact table."""
+def _bench(script, fn, *keys, args=()):
+    """A table that a script of bench/ renders: bench/SCRIPT.py's fn(rec[key] ..., *args)."""
     def render(rec):
         import importlib.util
-        spec = importlib.util.spec_from_file_location("sph3d_bench_dambreak_lag", rec.root / "bench" / "dambreak_lag.py")
+        spec = importlib.util.spec_from_file_location("sph3d_bench_" + script, rec.root / "bench" / (script + ".py"))
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
-        if impact_of:
-            return mod.impact_table(rec[key], rec[impact_of], dr).rstrip("\n") + source(rec, key, impact_of)
-        return mod.table(rec[key], dr).rstrip("\n") + source(rec, key)
+        return getattr(mod, fn)(*[rec[k] for k in keys], *args).rstrip("\n") + source(rec, *keys)
     return render
 
 
@@ -469,8 +467,9 @@ TABLES = {
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
-    "dambreak-lag": _dambreak_lag("dambreak_lag", 0.04),
-    "dambreak-impact": _dambreak_lag("dambreak_lag", 0.04, impact_of="dambreak_scan"),
+    "dambreak-lag": _bench("dambreak_lag", "table", "dambreak_lag", args=(0.04,)),
+    "dambreak-impact": _bench("dambreak_lag", "impact_table", "dambreak_lag", "dambreak_scan", args=(0.04,)),
+    "integrators-quick": _bench("integrators", "table", "integrators_quick"),
     "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
     "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
