@@ -20,6 +20,9 @@ class FixSPH3DEuler : public Fix {
   void pre_force(int) override;
   void reset_dt() override;
   double compute_vector(int) override;
+  // a particle that joins the group as fluid after its step's forces (fix sph3d/open): what the
+  // integrator keeps of it; nothing for Euler (f and rho are the particle's own)
+  virtual void adopt(int) {}
 
  protected:
   double dt;

@@ -173,6 +173,17 @@ void FixSPH3DVerlet::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
+   a particle that joins the fluid at the end of a step (fix sph3d/open):
+   its f and drho of this step, as final_integrate keeps them
+------------------------------------------------------------------------- */
+
+void FixSPH3DVerlet::adopt(int i)
+{
+  state[i][4] = atom->drho[i];
+  for (int k = 0; k < 3; k++) state[i][5 + k] = atom->f[i][k];
+}
+
+/* ----------------------------------------------------------------------
    per-particle state: migrates with its particle, f^n and drho^n in restarts
 ------------------------------------------------------------------------- */
 

@@ -19,6 +19,7 @@ class FixSPH3DVerlet : public FixSPH3DEuler {
   void initial_integrate(int) override;
   void pre_force(int) override;
   void final_integrate() override;
+  void adopt(int) override;    // f^n, drho^n of a particle that joins the fluid (fix sph3d/open)
   double memory_usage() override;
 
   void grow_arrays(int) override;

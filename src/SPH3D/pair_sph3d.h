@@ -66,6 +66,7 @@ class PairSPH3D : public Pair {
                             const char *groupname = nullptr);
   const SPH3D::Params &params() const { return par; }    // final after init_style
   int is_fluid(int itype) const { return par.kind[itype] == SPH3D::FLUID; }
+  const SPH3D::EOSMonaghan &eos_of(int itype) const { return eos[itype]; }    // Eq. (2) of a type, after init
   bigint count_fluid(int groupbit);    // fluid particles in a group, all ranks
   // from a fix's init(): it calls the two below each step (one_pass 0), or it integrates rho itself
   // from the rates compute() leaves in atom->drho (one_pass 1: compute() makes one traversal of the

@@ -24,6 +24,7 @@
 #include "fix_sph3d_euler.h"
 #include "fix_sph3d_verlet.h"
 #include "fix_sph3d_flowrate.h"
+#include "fix_sph3d_open.h"
 #include "fix_sph3d_sample.h"
 #include "pair_sph3d.h"
 #include "sph3d_kernel.h"
@@ -49,6 +50,7 @@ const FixEntry fix_styles[] = {
     {"sph3d/dt", &fix_creator<FixSPH3DDt>},
     {"sph3d/flowrate", &fix_creator<FixSPH3DFlowrate>},
     {"sph3d/sample", &fix_creator<FixSPH3DSample>},
+    {"sph3d/open", &fix_creator<FixSPH3DOpen>},
 };
 
 // stops with a LAMMPS error when the running library is not the one built against
