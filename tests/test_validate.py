@@ -124,6 +124,26 @@ def test_validate_dambreak_quick(tmp_path):
     assert -0.137 - 1e-3 <= c["rho_dev_min"] < 0.0
 
 
+def test_validate_cylinder_quick(tmp_path):
+    """The flow past a cylinder, quick = Re 20, D/dr = 10, 1 s (the start-up, not the steady state: its
+    figures are the record's, docs/validation/cylinder.md): the command line end to end, Re from the deck's
+    constants, nothing lost (the fluid's count is its start's plus in less out at every sample), and the
+    outlet passes what the inlet feeds to within the fluid's start-up swing (the flow's pressure drop fills
+    the channel by about dp / (rho c0^2) of its mass, 1 %, in its first second: 3 %)."""
+    j, p = tmp_path / "c.json", tmp_path / "c.png"
+    run = subprocess.run(["/usr/bin/python3", "-W", "ignore", "-m", "sph3d", "validate", "cylinder", "--size", "quick",
+                          "--json", str(j), "--plot", str(p), "--workdir", str(tmp_path / "runs")],
+                         cwd=ROOT, env=env(), capture_output=True, text=True, timeout=1200)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    assert p.stat().st_size > 10000 and p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    res = json.loads(j.read_text())
+    assert res["case"] == "cylinder" and res["size"] == "quick"
+    r = res["runs"]["re20_D10"]
+    assert r["Re"] == pytest.approx(20.0, rel=1e-12) and r["D_over_dr"] == pytest.approx(10.0)
+    assert r["lost"] == 0
+    assert abs(r["mass_out_over_in"]) < 0.03
+
+
 def record(case):
     return json.loads((ROOT / "docs" / "validation" / case / "default.json").read_text())
 
@@ -197,6 +217,6 @@ def test_cases_options_follow_their_protocol(tmp_path):
                         "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--workdir",
                         str(tmp_path / "runs"), "--var", "dr=0.05"], cwd=ROOT, env=env(), capture_output=True,
                        text=True, timeout=120)
-    assert r.returncode == 2 and "validate parallel takes no --var (the cases that do: dambreak, floating, hill, " \
+    assert r.returncode == 2 and "validate parallel takes no --var (the cases that do: cylinder, dambreak, floating, hill, " \
         "poiseuille, sloshing, tank, wavemaker)" in r.stderr, r.stderr
     assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())

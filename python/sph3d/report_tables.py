@@ -229,6 +229,21 @@ def t_sloshing(rec):
                   "forced peak / linear", "free period / 2π/ω₁", "lost", "run time"], rows) + source(rec, "sloshing")
 
 
+def t_cylinder(rec):
+    rows = []
+    for k, r in rec["cylinder"]["runs"].items():
+        if "cd" in r:    # steady (2D-1)
+            got = "c_D %.3f (%s), c_L %.3f, Δp %.4f (%s); drift of c_D %+.3f" % (
+                r["cd"], pct(r["cd_error"]), r["cl"], r["dp"], pct(r["dp_error"]), r["cd_drift"])
+        else:            # periodic (2D-2)
+            got = "c_D,max %.3f (%s), c_L,max %.3f, St %.3f (%s), %d periods" % (
+                r["cd_max"], pct(r["cd_max_error"]), r["cl_max"], r["st"], pct(r["st_error"]), r["crossings"] - 1)
+        rows.append([k, "%.0f" % r["Re"], "%.0f" % r["D_over_dr"], got, "%.2f–%.2f s" % tuple(r["window"]),
+                     pct(r["mass_out_over_in"], "%+.2f"), r["lost"], f(r["wall_s"], "%.0f s")])
+    return table(["run", "Re", "D/δr", "figures (against the benchmark's)", "window", "mass out / in − 1",
+                  "lost", "run time"], rows) + source(rec, "cylinder")
+
+
 def t_wavemaker(rec):
     rows = []
     for k, r in rec["wavemaker"]["runs"].items():
@@ -466,6 +481,7 @@ TABLES = {
     "parallel": t_parallel, "tank": t_tank, "hill-convergence": t_hill_convergence, "hill-stations": t_hill_stations,
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
+    "cylinder": t_cylinder,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
     "dambreak-lag": _bench("dambreak_lag", "table", "dambreak_lag", args=(0.04,)),
     "dambreak-impact": _bench("dambreak_lag", "impact_table", "dambreak_lag", "dambreak_scan", args=(0.04,)),

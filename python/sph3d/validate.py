@@ -4,7 +4,7 @@ summary (plot_* draws it as a PNG):
 
     /usr/bin/python3 -m sph3d validate CASE --size quick|default|paper --json F --plot F
 
-CASE: poiseuille, parallel, dambreak, tank, hill, floating, sloshing, wavemaker.
+CASE: poiseuille, parallel, dambreak, tank, hill, floating, sloshing, wavemaker, cylinder.
 """
 
 import json
@@ -17,7 +17,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from .cases import dambreak, floating, hill, parallel, poiseuille, sloshing, tank, wavemaker
+from .cases import cylinder, dambreak, floating, hill, parallel, poiseuille, sloshing, tank, wavemaker
 
 
 @dataclass(frozen=True)
@@ -51,6 +51,7 @@ CASES = {c.name: c for c in (
     Case("floating", floating.validate_floating, floating.plot_floating, ranks="cores", options=("var",)),
     Case("sloshing", sloshing.validate_sloshing, sloshing.plot_sloshing, ranks="cores", options=("var",)),
     Case("wavemaker", wavemaker.validate_wavemaker, wavemaker.plot_wavemaker, ranks="cores", options=("var",)),
+    Case("cylinder", cylinder.validate_cylinder, cylinder.plot_cylinder, ranks="cores", options=("var",)),
     Case("dambreak", dambreak.validate_dambreak, dambreak.plot_dambreak, ranks="cores", options=("var",),
          headline=dambreak.headline, records=()),
 )}
