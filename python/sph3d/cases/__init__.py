@@ -3,6 +3,8 @@ registers them for ``python3 -m sph3d validate CASE``)."""
 
 from pathlib import Path
 
+import numpy as np
+
 G = 9.81    # m/s^2: the decks' fix gravity
 
 
@@ -10,6 +12,14 @@ def key_values(path):
     """The 'key value key value ...' line a deck prints into its .info file, as floats."""
     w = Path(path).read_text().split()
     return {w[k]: float(w[k + 1]) for k in range(0, len(w) - 1, 2)}
+
+
+def zero_crossing_period(t, y):
+    """The mean period between the upward zero crossings of y (linear interpolation)."""
+    s = np.sign(y)
+    up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
+    tc = t[up] - y[up] * (t[up + 1] - t[up]) / (y[up + 1] - y[up])
+    return float(np.mean(np.diff(tc))) if len(tc) >= 2 else float("nan"), len(tc)
 
 
 def run_size(case, sizes, runner, size, workdir, nprocs, extra=None):

@@ -25,7 +25,7 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import key_values, run_size
+from . import key_values, run_size, zero_crossing_period
 
 DECK = EXAMPLES / "cylinder" / "in.cylinder"
 
@@ -40,14 +40,6 @@ CYLINDER_SIZES = {
                          "re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6},
                          "re100_D10": {"Dn": 10, "umax": 1.5, "tend": 8}}},
 }
-
-
-def crossings_frequency(t, y):
-    """The mean frequency of the upward zero crossings of y (linear interpolation), and their count."""
-    s = np.sign(y)
-    up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
-    tc = t[up] - y[up] * (t[up + 1] - t[up]) / (y[up + 1] - y[up])
-    return (1.0 / float(np.mean(np.diff(tc))) if len(tc) >= 2 else float("nan")), int(len(tc))
 
 
 def run_cylinder(workdir, nprocs=2, **variables):
@@ -77,7 +69,8 @@ def run_cylinder(workdir, nprocs=2, **variables):
         out["cd_error"] = out["cd"] / ref["cd"][2] - 1
         out["dp_error"] = out["dp"] / ref["dp"][2] - 1
     else:
-        f, n = crossings_frequency(t[w], cl[w] - cl[w].mean())
+        period, n = zero_crossing_period(t[w], cl[w] - cl[w].mean())
+        f = 1.0 / period
         out.update(cd_max=float(cd[w].max()), cl_max=float(cl[w].max()), cl_mean=float(cl[w].mean()),
                    cd_mean=float(cd[w].mean()), st=f * info["D"] / U, crossings=n)
         ref = REFERENCE["re100"]

@@ -28,7 +28,7 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import G, key_values, run_size
+from . import G, key_values, run_size, zero_crossing_period
 
 DECK = EXAMPLES / "sloshing" / "in.sloshing"
 
@@ -64,14 +64,6 @@ def linear_elevation(t, xp, L, d, A, w, t_stop, modes=201):
         eta += en * np.cos(k * xi)
     return eta
 
-
-
-def zero_crossing_period(t, y):
-    """The mean period between the upward zero crossings of y (linear interpolation)."""
-    s = np.sign(y)
-    up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
-    tc = t[up] - y[up] * (t[up + 1] - t[up]) / (y[up + 1] - y[up])
-    return float(np.mean(np.diff(tc))) if len(tc) >= 2 else float("nan"), len(tc)
 
 
 def run_sloshing(workdir, nprocs=2, **variables):
