@@ -37,8 +37,8 @@ def test_nothing_is_lost_and_the_buffers_stay_full(steady):
     # exactly (the counts are integers)
     nf0 = th["v_nf"][0]
     assert np.array_equal(th["v_nf"], nf0 + th["f_in[1]"] - th["f_out[1]"])
-    assert np.array_equal(th["f_in[2]"], th["f_in[1]"] * (1000.0 * DR ** 3)) or \
-        np.allclose(th["f_in[2]"], th["f_in[1]"] * 1000.0 * DR ** 3, rtol=1e-12)
+    # the mass through the plane: the count times the particles' mass rho0 dr^3 (a sum of equal terms)
+    assert np.allclose(th["f_in[2]"], th["f_in[1]"] * 1000.0 * DR ** 3, rtol=1e-12)
     # the inlet's buffer: its 7 layers of columns (N-1 across z, NXY across y), less at most the one
     # a refill waits for
     ncol = (N - 1) * NXY

@@ -17,7 +17,9 @@
            this fix then asks for). A fluid particle that goes back through
            the plane (e > 0) is deleted there: it left the domain.
    outlet: a fluid particle reaching e > 0 leaves the integrator's group and
-           keeps the velocity it had then (a zero gradient along its path),
+           keeps the normal velocity it had then (a zero gradient along its
+           path; the transverse components dropped, which would carry it
+           through a wall),
            with rho = rho(p) of the prescribed pressure (default 0) or the
            extrapolated one; past e > depth it is deleted. One of the buffer
            that comes back to e <= 0 rejoins the fluid.
@@ -372,6 +374,9 @@ void FixSPH3DOpen::end_of_step()
         due = 1;    // back through the inlet: deleted at the next list build
       } else {
         mask[i] = (mask[i] & ~(igbit | joinbits)) | groupbit;
+        // the normal component kept, the transverse ones dropped: moved on ballistically, a particle with
+        // a transverse velocity would cross a wall along the buffer (a wake's at Re = 100 did)
+        atom->v[i][t1axis] = atom->v[i][t2axis] = 0.0;
         through[0] += 1.0;
         through[1] += m;
       }

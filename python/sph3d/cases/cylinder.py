@@ -37,8 +37,9 @@ REFERENCE = {
 CYLINDER_SIZES = {
     "quick": {"runs": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 1.0}}},
     "default": {"runs": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 6},
-                         "re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6},
                          "re100_D10": {"Dn": 10, "umax": 1.5, "tend": 8}}},
+    # D/dr = 20: about 40 min here
+    "fine": {"runs": {"re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6}}},
 }
 
 
