@@ -16,6 +16,7 @@ import json
 from pathlib import Path
 import subprocess
 
+import numpy as np
 import pytest
 
 from conftest import ROOT, env
@@ -142,6 +143,19 @@ def test_validate_cylinder_quick(tmp_path):
     assert r["Re"] == pytest.approx(20.0, rel=1e-12) and r["D_over_dr"] == pytest.approx(10.0)
     assert r["lost"] == 0
     assert abs(r["mass_out_over_in"]) < 0.03
+
+
+def test_cylinder_shedding_frequency_from_the_spectrum():
+    """St from c_L's spectral peak (sph3d.cases.cylinder.peak_frequency) on a signal like the record's: a
+    tone of 3.1 Hz, one of 9.3 Hz at half its amplitude and noise, sampled every 0.01 s for 4 s (a
+    resolution 1/T of 0.25 Hz): the refined peak within a tenth of the resolution (a Hann window's peak,
+    refined by a parabola on log power, is good to a few hundredths of a bin for a clean tone)."""
+    from sph3d.cases.cylinder import peak_frequency
+    t = np.arange(0, 4, 0.01)
+    y = np.sin(2 * np.pi * 3.1 * t) + 0.5 * np.sin(2 * np.pi * 9.3 * t) + 0.3 * np.random.default_rng(1).normal(size=t.size)
+    f, res = peak_frequency(t, y)
+    assert res == pytest.approx(1 / 3.99)
+    assert abs(f - 3.1) < 0.1 * res
 
 
 def record(case):

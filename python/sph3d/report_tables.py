@@ -236,8 +236,9 @@ def t_cylinder(rec):
             got = "c_D %.3f (%s), c_L %.3f, Δp %.4f (%s); drift of c_D %+.3f" % (
                 r["cd"], pct(r["cd_error"]), r["cl"], r["dp"], pct(r["dp_error"]), r["cd_drift"])
         else:            # periodic (2D-2)
-            got = "c_D,max %.3f (%s), c_L,max %.3f, St %.3f (%s), %d periods" % (
-                r["cd_max"], pct(r["cd_max_error"]), r["cl_max"], r["st"], pct(r["st_error"]), r["crossings"] - 1)
+            got = "c_D,max %.3f (%s), c_L,max %.3f, St %.3f (%s) from c_L's spectrum (± %.3f), %.3f from its %d zero " \
+                "crossings" % (r["cd_max"], pct(r["cd_max_error"]), r["cl_max"], r["st_spectrum"], pct(r["st_spectrum_error"]),
+                               r["st_spectrum_resolution"], r["st"], r["crossings"])
         rows.append([k, "%.0f" % r["Re"], "%.0f" % r["D_over_dr"], got, "%.2f–%.2f s" % tuple(r["window"]),
                      pct(r["mass_out_over_in"], "%+.2f"), r["lost"], f(r["wall_s"], "%.0f s")])
     return table(["run", "Re", "D/δr", "figures (against the benchmark's)", "window", "mass out / in − 1",
@@ -444,6 +445,9 @@ def t_readme_validation(rec):
     sl = rec["sloshing"]["runs"]
     wm = rec["wavemaker"]["runs"]["T1.0"]["gauges"]["xg1"]
     par = rec["parallel"]
+    cy = rec["cylinder"]["runs"]
+    cy20 = cy[max((k for k in cy if k.startswith("re20")), key=lambda k: cy[k]["D_over_dr"])]
+    cy100 = cy[max((k for k in cy if k.startswith("re100")), key=lambda k: cy[k]["D_over_dr"])]
     rows = [
         ["channel, Re = 200 (§6)", "H/δr = %d" % p["N"], "steady L2 / u_max: %s (K = 20), %s (morris)"
          % (pct(p["l2"], "%.2f"), pct(g["l2"], "%.2f")), "≤ 1 %", where(rec["poiseuille_monaghan"]["machine"])],
@@ -471,6 +475,10 @@ def t_readme_validation(rec):
          "15 %; 3 %", where(rec["sloshing"]["machine"])],
         ["piston wave maker, T = 1 s", "δr = 1.25 cm", "H/S at 1 m %s from Biesel" % pct(wm["error"]), "—",
          where(rec["wavemaker"]["machine"])],
+        ["flow past a cylinder, Re = 20 / 100 (open boundaries)", "D/δr = %.0f / %.0f" % (cy20["D_over_dr"], cy100["D_over_dr"]),
+         "c_D %s, Δp %s from the benchmark's; St %s (spectrum), c_D,max %s" % (
+             pct(cy20["cd_error"]), pct(cy20["dp_error"]), pct(cy100["st_spectrum_error"]), pct(cy100["cd_max_error"])),
+         "±2 %, ±5 %; ±3 %, ±5 %", where(rec["cylinder"]["machine"])],
     ]
     return table(["case", "size", "figure of record", "target", "measured"], rows) + \
         "\n\n*Rendered from the runs of record named in `docs/results.json`.*"

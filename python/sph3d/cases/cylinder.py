@@ -12,7 +12,9 @@ benchmark's ranges of the solutions it collected, and its best values):
 
 The steady case is judged on the mean of the last quarter of the run (its drift: that mean less the
 third quarter's); the periodic one on its last half: the largest c_D and c_L, the frequency from the
-upward zero crossings of c_L less its mean. The mass balance: the particles in through the inlet and out
+upward zero crossings of c_L less its mean (st) and from the peak of c_L's spectrum (st_spectrum: the
+crossings also count the force noise of the weakly compressible scheme, far above the shedding's
+frequency; the spectrum's resolution 1/T of the window is recorded beside it). The mass balance: the particles in through the inlet and out
 through the outlet over the judged window, and the fluid's count against its start plus in less out at
 every sample (nothing lost).
 
@@ -41,6 +43,41 @@ CYLINDER_SIZES = {
     # D/dr = 20: about 40 min here
     "fine": {"runs": {"re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6}}},
 }
+
+
+def peak_frequency(t, y, pad=16):
+    """The frequency of the largest peak of y's spectrum (y less its mean, a Hann window, zero-padded pad
+    times, the peak refined by a parabola through its three bins), and the spectrum's resolution 1/T."""
+    n = len(y)
+    dt = (t[-1] - t[0]) / (n - 1)
+    p = np.abs(np.fft.rfft((y - y.mean()) * np.hanning(n), pad * n)) ** 2
+    fr = np.fft.rfftfreq(pad * n, dt)
+    k = 1 + int(np.argmax(p[1:-1]))
+    a, b, c = np.log(p[k - 1:k + 2] + 1e-300)
+    shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
+    return float(fr[k] + shift * (fr[1] - fr[0])), 1.0 / (t[-1] - t[0])
+
+
+def shedding(t, cl, d_over_u):
+    """St from c_L's spectral peak (the zero crossings of c_L also count the scheme's force noise, whose
+    frequency is far above the shedding's: both figures are kept)."""
+    f, res = peak_frequency(np.asarray(t), np.asarray(cl))
+    st = f * d_over_u
+    return {"st_spectrum": st, "st_spectrum_resolution": res * d_over_u,
+            "st_spectrum_error": st / (0.5 * sum(REFERENCE["re100"]["st"])) - 1}
+
+
+def reanalyse(res):
+    """The figures a later version of run_cylinder adds, from a record's own series (its runs unchanged)."""
+    for r in res["runs"].values():
+        if "cd_max" in r and "st_spectrum" not in r:
+            s, (lo, hi) = r["series"], r["window"]
+            t, cl = np.asarray(s["t"]), np.asarray(s["cl"])
+            w = (t >= lo) & (t <= hi)
+            # D/U: the record's St over its crossing frequency, St = f D / U
+            d_over_u = r["st"] * zero_crossing_period(t[w], cl[w] - cl[w].mean())[0]
+            r.update(shedding(t[w], cl[w], d_over_u))
+    return res
 
 
 def run_cylinder(workdir, nprocs=2, **variables):
@@ -77,6 +114,7 @@ def run_cylinder(workdir, nprocs=2, **variables):
         ref = REFERENCE["re100"]
         out["st_error"] = out["st"] / (0.5 * sum(ref["st"])) - 1
         out["cd_max_error"] = out["cd_max"] / (0.5 * sum(ref["cd_max"])) - 1
+        out.update(shedding(t[w], cl[w], info["D"] / U))
     into = float(min_[w][-1] - min_[w][0])
     gone = float(mout[w][-1] - mout[w][0])
     out["window"] = [float(t[w][0]), float(t[w][-1])]
