@@ -94,7 +94,7 @@ def test_dense_box_rests_on_the_floor(tmp_path):
 
 def test_fix_rigid_on_fluid_is_an_error(tmp_path):
     text = (EXAMPLES / "floating" / "in.floating").read_text().replace(
-        "fix float body rigid single infile ${out}.rigid", "group wet union body fluid\nfix float wet rigid single")
+        "fix float body rigid ${rstyle} infile ${out}.rigid", "group wet union body fluid\nfix float wet rigid single")
     p = run_lmp(text, tmp_path, vars_={"dr": 0.05, "tend": 0.01, "edir": EXAMPLES}, check=False)
     assert p.returncode != 0
     assert "fix sph3d/euler: fix float (rigid) group wet holds" in p.stdout, p.stdout[-2000:]
@@ -105,7 +105,7 @@ def test_fix_rigid_small_is_an_error(tmp_path):
     # LAMMPS's rigid/small reads its body file through molecule IDs (it crashed here without them) and
     # would otherwise weigh the box by its particles' SPH masses: refused, naming fix rigid instead
     text = (EXAMPLES / "floating" / "in.floating").read_text()
-    line = "fix float body rigid single infile ${out}.rigid gravity grav"
+    line = "fix float body rigid ${rstyle} infile ${out}.rigid gravity grav"
     assert line in text
     text = text.replace(line, "variable bid atom gmask(body)\nfix float body rigid/small custom v_bid infile "
                         "${out}.rigid gravity grav")
