@@ -41,7 +41,6 @@
 #include "modify.h"
 #include "pair_sph3d.h"
 #include "sph3d_kernel.h"
-#include "sph3d_timestep.h"
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
@@ -287,7 +286,7 @@ void FixSPH3DOpen::setup(int /*vflag*/)
 }
 
 // the inlet's speed now: the number, or the variable at this step (never negative)
-double FixSPH3DOpen::speed(double /*t*/) const
+double FixSPH3DOpen::speed() const
 {
   if (ivar < 0) return uconst;
   const double u = input->variable->compute_equal(ivar);
@@ -319,7 +318,7 @@ void FixSPH3DOpen::initial_integrate(int /*vflag*/)
   const double dt = update->dt;
   double **x = atom->x, **v = atom->v;
   const int *mask = atom->mask;
-  const double u = inlet ? speed(SPH3D::current_time(lmp)) : 0.0;
+  const double u = inlet ? speed() : 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     atom->rho[i] = rho_buffer;
@@ -358,14 +357,13 @@ void FixSPH3DOpen::end_of_step()
       if (e > reach) atom->rho[i] = pair->eos_of(atom->type[i]).rho0;
       continue;
     }
-    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
     if (mask[i] & groupbit) {
       if (e <= 0.0) {    // into the fluid: an inlet's particle, or an outlet's coming back
         mask[i] = (mask[i] & ~groupbit) | igbit | joinbits;
         integ->adopt(i);
         const double sgn = inlet ? 1.0 : -1.0;
         through[0] += sgn;
-        through[1] += sgn * m;
+        through[1] += sgn * mass_of(i);
       } else if (e > depth) {
         due = 1;
       }
@@ -378,7 +376,7 @@ void FixSPH3DOpen::end_of_step()
         // a transverse velocity would cross a wall along the buffer (a wake's at Re = 100 did)
         atom->v[i][t1axis] = atom->v[i][t2axis] = 0.0;
         through[0] += 1.0;
-        through[1] += m;
+        through[1] += mass_of(i);
       }
     }
   }
@@ -407,9 +405,8 @@ void FixSPH3DOpen::pre_exchange()
             pair->is_fluid(atom->type[i]);
     if (!gone) continue;
     if (inlet) {    // a fluid particle out through the inlet
-      const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
       through[0] -= 1.0;
-      through[1] -= m;
+      through[1] -= mass_of(i);
     }
     atom->avec->copy(atom->nlocal - 1, i, 1);
     atom->nlocal--;
@@ -420,7 +417,7 @@ void FixSPH3DOpen::pre_exchange()
   for (int i = 0; i < atom->nlocal; i++) maxtag = std::max(maxtag, atom->tag[i]);
   MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (inlet) {
-    const double u = speed(SPH3D::current_time(lmp));
+    const double u = speed();
     const double *lo = domain->sublo, *hi = domain->subhi;
     for (Column &c : cols)
       while (c.e0 - c.e >= dr) {

@@ -5,6 +5,7 @@
 #ifndef LMP_FIX_SPH3D_OPEN_H
 #define LMP_FIX_SPH3D_OPEN_H
 
+#include "atom.h"
 #include "fix.h"
 
 #include <vector>
@@ -53,8 +54,9 @@ class FixSPH3DOpen : public Fix {
   int cols_ready;
   double through[2];          // this rank's particles and mass that went through the plane (net)
   double made, removed;       // this rank's particles created, deleted
-  double speed(double t) const;                  // the inlet's speed now (from the variable)
+  double speed() const;                          // the inlet's speed now (the number, or the variable)
   double shape(const double *x) const;           // the profile at a position (1 on the axis of uniform)
+  double mass_of(int i) const { return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]; }
   double outward(const double *x) const { return out_sign * (x[axis] - plane); }
   void build_columns();
   void measure_density(int check);
