@@ -20,7 +20,7 @@ def main(argv=None):
     sub = ap.add_subparsers(dest="cmd", required=True)
     v = sub.add_parser("validate", help="run a validation case and compare with its reference")
     v.add_argument("case", choices=sorted(CASES))
-    v.add_argument("--size", choices=["quick", "default", "paper"], default="default")
+    v.add_argument("--size", choices=["quick", "default", "fine", "paper"], default="default")
     v.add_argument("--np", type=int, default=None, help="MPI ranks (poiseuille: 1; parallel: 4)")
     v.add_argument("--json", required=True)
     v.add_argument("--plot", required=True)
@@ -30,7 +30,7 @@ def main(argv=None):
     v.add_argument("--forms", default="monaghan,morris",
                    help="poiseuille: viscous forms to run, comma-separated (default both)")
     r = sub.add_parser("records", help="run every case's runs of record (Case.records) into OUT/CASE/")
-    r.add_argument("--size", choices=["quick", "default", "paper"], default="default")
+    r.add_argument("--size", choices=["quick", "default", "fine", "paper"], default="default")
     r.add_argument("--np", type=int, default=None, help="MPI ranks (default: each case's own)")
     r.add_argument("--out", default="docs/validation")
     r.add_argument("--only", nargs="*", choices=sorted(CASES), default=None)

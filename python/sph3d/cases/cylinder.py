@@ -3,7 +3,9 @@ with a thin periodic span, through fix sph3d/open's inlet and outlet: 2D-1 (Re =
 (Re = 100, periodic).
 
 Coefficients: c_D = 2 F_x / (rho U^2 D W), c_L = 2 F_z / (rho U^2 D W), U = 2 u_max / 3 the mean inflow,
-W the span; F the force on the cylinder's wall and fictitious particles (the pair's forces from the fluid,
+W the span; the cylinder's wall layer on its surface and three fictitious layers inside it, each a ring of
+particles a spacing apart (the deck's cylwall ring; cylwall lattice: the lattice's points, a staircase); F the
+force on the cylinder's wall and fictitious particles (the pair's forces from the fluid,
 compute reduce), dp = (p(front) - p(back)) / rho0 at (x_c -+ D/2, z_c) (compute sph3d/probe): the
 benchmark's Pa for its rho = 1 kg/m^3. The references (the
 benchmark's ranges of the solutions it collected, and its best values):
@@ -94,6 +96,7 @@ def run_cylinder(workdir, nprocs=2, **variables):
     out = {"variables": variables, "wall_s": res["wall_s"], "particles": res["particles"], "ranks": nprocs,
            "steps": res["steps"], "Re": re, "D_over_dr": info["D"] / info["dr"], "dt": info["dt"],
            "c0": info["c0"], "t_end": float(t[-1]),
+           "cylinder_wall": "ring" if info.get("ring", 0.0) == 1.0 else "lattice",
            "lost": int(np.abs(nf - (nf[0] + nin - nout)).max())}
     steady = re < 50
     w = t >= (0.75 if steady else 0.5) * t[-1]
