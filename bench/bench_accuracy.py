@@ -106,44 +106,85 @@ def dambreak_scores(ts, h2, h4, tend):
     return s
 
 
+def peer_dambreak(cfg, work, dr, tend, nprocs, pstyle, alpha, dtf):
+    """One dam-break run of the peer from SPH3D's initial particles (one step in): its scores, run time and
+    the fluid it lost (its count, thermo, against its start)."""
+    sd = work / ("dambreak_init_%g" % dr)
+    if not (sd / "peer.data").is_file():
+        run_lmp(HERE / "in.state", sd, {"deck": DAMBREAK, "dr": dr, "tend": 0.0, "state": "sph3d.data",
+                                        "out": "init"})
+        peer.convert_data(sd / "sph3d.data", sd / "peer.data")
+    wd = work / ("dambreak_peer_%s_a%g_dtf%g_%g" % (pstyle, alpha, dtf, dr))
+    log, rss, wall = run_lmp(HERE / "in.dambreak_peer", wd, {"data": sd / "peer.data", "dr": dr, "tend": tend,
+                                                             "dtf": dtf, "pstyle": pstyle, "alpha": alpha},
+                             nprocs=nprocs)
+    r = parse_loop(log)
+    steps, h2, h4 = peer_heights(wd / "peer.near", dr)
+    dt = dtf * 1.2 * dr / (10.0 * math.sqrt(2 * 9.81 * 0.55))
+    sc = dambreak_scores(steps * dt, h2, h4, tend)
+    th = np.array(r["thermo"])
+    lost = int(th[0, 2] - th[:, 2].min()) if len(th) else None
+    return dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
+                fluid_lost=lost, dtf=dtf, pair_style="sph/taitwater" if pstyle == "monaghan" else
+                "sph/taitwater/morris", alpha=alpha if pstyle == "monaghan" else None)
+
+
+def peer_at_its_best(cfg, work, tend, nprocs):
+    """The peer's setting (sph/taitwater's alpha and its step) by its own measure: at the coarsest dr, each
+    alpha of the scan at the largest step of the scan with which it keeps all its fluid; of those, the lowest
+    mean H2/H4 RMS. Returns (alpha, dtf, the scan's rows)."""
+    dr = max(cfg["peer_dambreak_dr"])
+    rows, best = [], None
+    for alpha in cfg["peer_alpha_scan"]:
+        for dtf in sorted(cfg["peer_dtf_scan"], reverse=True):
+            r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
+            rows.append(r)
+            if r["fluid_lost"] == 0 and r["rms"] is not None:
+                if best is None or r["rms"] < best["rms"]:
+                    best = r
+                break
+    if best is None:
+        raise RuntimeError("bench: the peer kept its fluid at no alpha and step of the scan")
+    return best["alpha"], best["dtf"], rows
+
+
 def part_dambreak(cfg, work, out):
     tend = cfg["dambreak_tend"]
     ncores = os.cpu_count() or 1
     nprocs = min(2, ncores)
-    rows_a, rows_b = [], []
-    for dr in cfg["dambreak_dr"]:
-        wd = work / ("dambreak_sph3d_%g" % dr)
-        log, rss, wall = run_lmp(DAMBREAK, wd, {"dr": dr, "tend": tend}, nprocs=nprocs)
-        r = parse_loop(log)
-        names, hts = analysis.read_ave_time(wd / "dambreak.heights")
-        _, chk = analysis.read_ave_time(wd / "dambreak.checks")
-        sc = dambreak_scores(hts[:, 0], hts[:, 2], hts[:, 4], tend)
-        rows_a.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                           fluid_lost=int(chk[0, 1] - chk[:, 1].min())))
-    dtf = cfg["peer_dambreak_dtf"]
+    series = {}
+    for integrator in ("euler", "verlet"):
+        rows = []
+        for dr in cfg["dambreak_dr"]:
+            wd = work / ("dambreak_sph3d_%s_%g" % (integrator, dr))
+            log, rss, wall = run_lmp(DAMBREAK, wd, {"dr": dr, "tend": tend, "integrator": integrator},
+                                     nprocs=nprocs)
+            r = parse_loop(log)
+            names, hts = analysis.read_ave_time(wd / "dambreak.heights")
+            _, chk = analysis.read_ave_time(wd / "dambreak.checks")
+            sc = dambreak_scores(hts[:, 0], hts[:, 2], hts[:, 4], tend)
+            rows.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
+                             fluid_lost=int(chk[0, 1] - chk[:, 1].min())))
+        series["SPH3D (fix sph3d/%s)" % integrator] = rows
+    alpha, dtf, scan = peer_at_its_best(cfg, work, tend, nprocs)
+    rows_b = []
     for dr in cfg["peer_dambreak_dr"]:
-        # the peer from SPH3D's initial particles (one step in)
-        sd = work / ("dambreak_init_%g" % dr)
-        if not (sd / "peer.data").is_file():
-            run_lmp(HERE / "in.state", sd, {"deck": DAMBREAK, "dr": dr, "tend": 0.0, "state": "sph3d.data",
-                                            "out": "init"})
-            peer.convert_data(sd / "sph3d.data", sd / "peer.data")
-        wd = work / ("dambreak_peer_%g" % dr)
-        log, rss, wall = run_lmp(HERE / "in.dambreak_peer", wd, {"data": sd / "peer.data", "dr": dr, "tend": tend,
-                                                                 "dtf": dtf}, nprocs=nprocs)
-        r = parse_loop(log)
-        steps, h2, h4 = peer_heights(wd / "peer.near", dr)
-        dt = dtf * 1.2 * dr / (10.0 * math.sqrt(2 * 9.81 * 0.55))
-        sc = dambreak_scores(steps * dt, h2, h4, tend)
-        th = np.array(r["thermo"])
-        lost = int(th[0, 2] - th[:, 2].min()) if len(th) else None
-        rows_b.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                           fluid_lost=lost, dtf=dtf))
+        r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
+        if r["fluid_lost"]:    # the coarse dr's stable step is not this one's: half of it, recorded as such
+            r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, 0.5 * dtf)
+        rows_b.append(r)
+    series["LAMMPS SPH package (sph/taitwater)"] = rows_b
     res = write(out, "error_runtime_dambreak",
                 {"what": "MARIN dam break, %g s, %d ranks (weighted rcb balancing); error = mean of the H2 and H4 "
                          "RMS against the experiment over 0-%g s (heights by compute sph3d/probe's definition for "
-                         "both codes); SPH3D at its adaptive step, the peer at %g h/c0" % (tend, nprocs, tend, dtf),
-                 "series": {"SPH3D": rows_a, "LAMMPS SPH package": rows_b}})
+                         "both codes); SPH3D with the deck's defaults at its adaptive step, with each integrator; "
+                         "the peer with pair sph/taitwater (Monaghan's artificial viscosity) at the alpha and fixed "
+                         "step h/c0 of peer_scan (at dr %g: for each alpha the largest step of %s keeping all "
+                         "its fluid, then the lowest error)" % (
+                             tend, nprocs, tend, max(cfg["peer_dambreak_dr"]), cfg["peer_dtf_scan"]),
+                 "peer_setting": {"pair_style": "sph/taitwater", "alpha": alpha, "dtf": dtf,
+                                  "integrator": "fix sph (velocity Verlet), fix sph/stationary walls"},
+                 "peer_scan": scan, "series": series})
     p = plt()
     fig, ax = p.subplots(figsize=(7, 4.5))
     for label, rows in res["series"].items():

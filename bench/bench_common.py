@@ -32,9 +32,10 @@ SIZES = {
         "scaling": "paper", "scaling_steps": 60,
         "channel_N": [8, 12, 16, 24], "channel_nu": 0.1, "channel_tend": 32.0,
         "dambreak_dr": [0.08, 0.06, 0.05, 0.04], "dambreak_tend": 6.0,
-        # the peer keeps its particles in the tank only with dt = 0.05 h/c0 (at 0.2 it lost
-        # all of them by 1.6 s, at 0.1 a sixth by 1.5 s at dr = 0.04); 0.04 would take 20 min
-        "peer_dambreak_dr": [0.08, 0.06, 0.05], "peer_dambreak_dtf": 0.05,
+        # the peer: sph/taitwater, its alpha and step scanned at the coarsest dr (bench_accuracy.peer_at_its_best;
+        # the package's water_collapse example: alpha 1.0, dt 0.1 cutoff/c0 = 0.25 h/c0 here)
+        "peer_dambreak_dr": [0.08, 0.06, 0.05], "peer_alpha_scan": [0.03, 0.1, 0.3, 1.0],
+        "peer_dtf_scan": [0.4, 0.25, 0.1, 0.05],
         "papercase": "paper",                # the paper's full case: validate dambreak --size paper
     },
     "quick": {
@@ -47,7 +48,7 @@ SIZES = {
         "scaling": "paper", "scaling_steps": 20,
         "channel_N": [6, 8, 10], "channel_nu": 0.1, "channel_tend": 0.5,
         "dambreak_dr": [0.08, 0.07, 0.06], "dambreak_tend": 0.1,
-        "peer_dambreak_dr": [0.08, 0.07, 0.06], "peer_dambreak_dtf": 0.05,
+        "peer_dambreak_dr": [0.08, 0.07, 0.06], "peer_alpha_scan": [0.1, 1.0], "peer_dtf_scan": [0.25, 0.1],
         "papercase": "quick",
     },
 }

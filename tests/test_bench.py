@@ -91,7 +91,14 @@ def test_skin_and_error_runtime_fields(bench_out):
         assert len(rows) >= 3
         assert all(positive(r["loop_s"]) and positive(r["l2"]) for r in rows)
     d = load(bench_out, "error_runtime_dambreak")
-    assert set(d["series"]) == {"SPH3D", "LAMMPS SPH package"}
+    assert set(d["series"]) == {"SPH3D (fix sph3d/euler)", "SPH3D (fix sph3d/verlet)",
+                                "LAMMPS SPH package (sph/taitwater)"}
+    # the peer's setting is one its scan ran and kept all its fluid with, at its lowest error of those
+    ps, scan = d["peer_setting"], d["peer_scan"]
+    kept = [r for r in scan if r["fluid_lost"] == 0 and r["rms"] is not None]
+    assert any(r["alpha"] == ps["alpha"] and r["dtf"] == ps["dtf"] for r in kept)
+    assert min(r["rms"] for r in kept) == min(r["rms"] for r in kept if r["alpha"] == ps["alpha"] and
+                                              r["dtf"] == ps["dtf"])
     for rows in d["series"].values():
         assert len(rows) >= 3
         assert all(positive(r["loop_s"]) and r["rms"] is not None and math.isfinite(r["rms"]) for r in rows)

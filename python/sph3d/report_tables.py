@@ -419,10 +419,21 @@ def t_bench_error(rec):
             rows.append([what, code, "; ".join("%s %g: %.3g in %.0f s" % (key, p[key], p["rms" if "rms" in p else "l2"],
                                                                            p["loop_s"]) for p in pts),
                          where(e["machine"])])
+    ps = rec["bench_error_dambreak"].get("peer_setting")
+    if ps:
+        scan = rec["bench_error_dambreak"]["peer_scan"]
+        peer = ("The dam break's peer: `pair_style %s` at α = %g and a fixed step %g h/c₀, the lowest error of "
+                "its scan that kept all its fluid (α %s, each at the largest step of %s h/c₀ that kept it, at δr "
+                "%g m); the channel's peer `sph/taitwater/morris` (a laminar viscosity). " % (
+                    ps["pair_style"], ps["alpha"], ps["dtf"], ", ".join("%g" % a for a in
+                                                                       sorted({r["alpha"] for r in scan})),
+                    ", ".join("%g" % d for d in sorted({r["dtf"] for r in scan}, reverse=True)), scan[0]["dr"]))
+    else:
+        peer = "The peer ran `sph/taitwater/morris` only (no artificial viscosity), which loses fluid through the " \
+               "dam break's walls; "
     return table(["case", "code", "error in run time", "measured"], rows) + \
-        "\n\n*The peer ran `sph/taitwater/morris` only (no artificial viscosity), which loses fluid through the " \
-        "dam break's walls; from `docs/%s`, `docs/%s`.*" % (rec.name("bench_error_dambreak"),
-                                                         rec.name("bench_error_poiseuille"))
+        "\n\n*%sFrom `docs/%s`, `docs/%s`.*" % (peer, rec.name("bench_error_dambreak"),
+                                               rec.name("bench_error_poiseuille"))
 
 
 def t_bench_history(rec):
