@@ -229,9 +229,15 @@ def t_sloshing(rec):
                   "forced peak / linear", "free period / 2π/ω₁", "lost", "run time"], rows) + source(rec, "sloshing")
 
 
+def cylinder_runs(rec):
+    """The cylinder's runs of record (the default size's, then the finer ones'), as (record, name, run)."""
+    return [(k, name, r) for k in ("cylinder", "cylinder_fine") if k in rec.index["records"]
+            for name, r in rec[k]["runs"].items()]
+
+
 def t_cylinder(rec):
     rows = []
-    for k, r in rec["cylinder"]["runs"].items():
+    for _, k, r in cylinder_runs(rec):
         if "cd" in r:    # steady (2D-1)
             got = "c_D %.3f (%s), c_L %.3f, Δp %.4f (%s); drift of c_D %+.3f" % (
                 r["cd"], pct(r["cd_error"]), r["cl"], r["dp"], pct(r["dp_error"]), r["cd_drift"])
@@ -239,10 +245,19 @@ def t_cylinder(rec):
             got = "c_D,max %.3f (%s), c_L,max %.3f, St %.3f (%s) from c_L's spectrum (± %.3f), %.3f from its %d zero " \
                 "crossings" % (r["cd_max"], pct(r["cd_max_error"]), r["cl_max"], r["st_spectrum"], pct(r["st_spectrum_error"]),
                                r["st_spectrum_resolution"], r["st"], r["crossings"])
-        rows.append([k, "%.0f" % r["Re"], "%.0f" % r["D_over_dr"], got, "%.2f–%.2f s" % tuple(r["window"]),
-                     pct(r["mass_out_over_in"], "%+.2f"), r["lost"], f(r["wall_s"], "%.0f s")])
-    return table(["run", "Re", "D/δr", "figures (against the benchmark's)", "window", "mass out / in − 1",
-                  "lost", "run time"], rows) + source(rec, "cylinder")
+        rows.append([k, "%.0f" % r["Re"], "%.0f" % r["D_over_dr"], r.get("cylinder_wall", "lattice"), got,
+                     "%.2f–%.2f s" % tuple(r["window"]), pct(r["mass_out_over_in"], "%+.2f"), r["lost"],
+                     f(r["wall_s"], "%.0f s") + ("" if r.get("ranks", 2) == 2 else ", %d rank(s)" % r["ranks"])])
+    keys = [k for k in ("cylinder", "cylinder_fine") if k in rec.index["records"]]
+    return table(["run", "Re", "D/δr", "cylinder's wall", "figures (against the benchmark's)", "window",
+                  "mass out / in − 1", "lost", "run time"], rows) + source(rec, *keys)
+
+
+def t_cylinder_walls(rec):
+    rows = [[name, pct(r["cd_error"]), pct(r["dp_error"]), "%+.3f" % r["cd_drift"], "%.3f" % r["cd_std"], r["lost"],
+             f(r["wall_s"], "%.0f s")] for name, r in rec["cylinder_walls"]["runs"].items()]
+    return table(["cylinder's wall (Re = 20, D/δr = 10, 6 s, 1 rank)", "c_D", "Δp", "drift of c_D",
+                  "c_D's deviation", "lost", "run time"], rows) + source(rec, "cylinder_walls")
 
 
 def t_wavemaker(rec):
@@ -430,7 +445,7 @@ def t_bench_error(rec):
                     ", ".join("%g" % d for d in sorted({r["dtf"] for r in scan}, reverse=True)), scan[0]["dr"]))
     else:
         peer = "The peer ran `sph/taitwater/morris` only (no artificial viscosity), which loses fluid through the " \
-               "dam break's walls; "
+               "dam break's walls. "
     return table(["case", "code", "error in run time", "measured"], rows) + \
         "\n\n*%sFrom `docs/%s`, `docs/%s`.*" % (peer, rec.name("bench_error_dambreak"),
                                                rec.name("bench_error_poiseuille"))
@@ -456,9 +471,9 @@ def t_readme_validation(rec):
     sl = rec["sloshing"]["runs"]
     wm = rec["wavemaker"]["runs"]["T1.0"]["gauges"]["xg1"]
     par = rec["parallel"]
-    cy = rec["cylinder"]["runs"]
-    cy20 = cy[max((k for k in cy if k.startswith("re20")), key=lambda k: cy[k]["D_over_dr"])]
-    cy100 = cy[max((k for k in cy if k.startswith("re100")), key=lambda k: cy[k]["D_over_dr"])]
+    cy = cylinder_runs(rec)
+    cy20 = max((r for _, k, r in cy if k.startswith("re20")), key=lambda r: r["D_over_dr"])
+    cy100 = max((r for _, k, r in cy if k.startswith("re100")), key=lambda r: r["D_over_dr"])
     rows = [
         ["channel, Re = 200 (§6)", "H/δr = %d" % p["N"], "steady L2 / u_max: %s (K = 20), %s (morris)"
          % (pct(p["l2"], "%.2f"), pct(g["l2"], "%.2f")), "≤ 1 %", where(rec["poiseuille_monaghan"]["machine"])],
@@ -489,7 +504,8 @@ def t_readme_validation(rec):
         ["flow past a cylinder, Re = 20 / 100 (open boundaries)", "D/δr = %.0f / %.0f" % (cy20["D_over_dr"], cy100["D_over_dr"]),
          "c_D %s, Δp %s from the benchmark's; St %s (spectrum), c_D,max %s" % (
              pct(cy20["cd_error"]), pct(cy20["dp_error"]), pct(cy100["st_spectrum_error"]), pct(cy100["cd_max_error"])),
-         "±2 %, ±5 %; ±3 %, ±5 %", where(rec["cylinder"]["machine"])],
+         "±2 %, ±5 %; ±3 %, ±5 %", where(rec["cylinder_fine" if "cylinder_fine" in rec.index["records"]
+                                         else "cylinder"]["machine"])],
     ]
     return table(["case", "size", "figure of record", "target", "measured"], rows) + \
         "\n\n*Rendered from the runs of record named in `docs/results.json`.*"
@@ -500,7 +516,7 @@ TABLES = {
     "parallel": t_parallel, "tank": t_tank, "hill-convergence": t_hill_convergence, "hill-stations": t_hill_stations,
     "dambreak-record": t_dambreak_record, "dambreak-convergence": t_dambreak_convergence,
     "dambreak-scan": t_dambreak_scan, "floating": t_floating, "sloshing": t_sloshing, "wavemaker": t_wavemaker,
-    "cylinder": t_cylinder,
+    "cylinder": t_cylinder, "cylinder-walls": t_cylinder_walls,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
     "dambreak-lag": _bench("dambreak_lag", "table", "dambreak_lag", args=(0.04,)),
     "dambreak-impact": _bench("dambreak_lag", "impact_table", "dambreak_lag", "dambreak_scan", args=(0.04,)),
