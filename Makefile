@@ -12,13 +12,13 @@
 #                runs some parts only (PARTS=hillpaper: the periodic hill at the paper's size, 3-4 hours,
 #                not in all); make bench-history reruns the commits of the optimisations
 
-PY        ?= /usr/bin/python3
+# Debian's python3 with the package installed, editable (make setup: tools/setup.sh, pyproject.toml)
+PY        ?= $(CURDIR)/.venv/bin/python
 NP        ?= $(shell nproc)
 BUILD     ?= build
 export OMPI_ALLOW_RUN_AS_ROOT = 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM = 1
 export OMP_NUM_THREADS = 1
-export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .PHONY: all setup build test demo validate bench bench-history clean install hill-reference stress report
 
@@ -48,10 +48,10 @@ validate: build
 	$(PY) -W ignore -m sph3d records --size $(VSIZE) --out docs/validation
 	$(PY) -W ignore bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 --np $(NP)
 
-report:
+report: setup
 	$(PY) -m sph3d report
 
-hill-reference:
+hill-reference: setup
 	$(PY) tools/hill_reference.py --meshes 252x128 378x192
 
 # the stability map: five cases, one knob at a time away from the defaults (about 35 min here),

@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
 """SPH3D benchmarks, side by side with LAMMPS's own SPH package (the peer).
 
-    /usr/bin/python3 bench/bench.py all            # every part (make bench)
-    /usr/bin/python3 bench/bench.py PART ...       # states throughput peer skin scaling memory poiseuille
+    .venv/bin/python bench/bench.py all            # every part (make bench)
+    .venv/bin/python bench/bench.py PART ...       # states throughput peer skin scaling memory poiseuille
                                                    # dambreak papercase summary; hillpaper (the hill at
                                                    # the paper's size, hours: not in all)
-    /usr/bin/python3 bench/bench.py all --size quick --out DIR   # the tiny run of the test suite
-    /usr/bin/python3 bench/bench.py ab --libs LIB_A LIB_B [--rounds 6 --steps 300 --side-by-side]
+    .venv/bin/python bench/bench.py all --size quick --out DIR   # the tiny run of the test suite
+    .venv/bin/python bench/bench.py ab --libs LIB_A LIB_B [--rounds 6 --steps 300 --side-by-side]
                                                    # two builds on the same window (bench_ab.py)
-    /usr/bin/python3 bench/bench.py history [--commits C ...] [--repeat 2]   # make bench-history
-    /usr/bin/python3 bench/bench.py bits --libs LIB_A LIB_B | --commits BASE [HEAD]
+    .venv/bin/python bench/bench.py history [--commits C ...] [--repeat 2]   # make bench-history
+    .venv/bin/python bench/bench.py bits --libs LIB_A LIB_B | --commits BASE [HEAD]
                                                    # two builds give the same bits (bench_bits.py)
 
 Each part writes DIR/PART.json (and a PNG where it has a plot) with the date,

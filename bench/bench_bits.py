@@ -16,8 +16,8 @@ f and rho the same to the last bit.
 - the screen's thermo table and the deck's own output files (probe readings,
   samples, dumps) too, compared as text.
 
-    /usr/bin/python3 bench/bench.py bits --libs LIB_A LIB_B
-    /usr/bin/python3 bench/bench.py bits --commits BASE [HEAD]   (builds in worktrees under WORK/history,
+    .venv/bin/python bench/bench.py bits --libs LIB_A LIB_B
+    .venv/bin/python bench/bench.py bits --commits BASE [HEAD]   (builds in worktrees under WORK/history,
                                                   each run with its commit's decks; one commit: against
                                                   the checkout's build/ and examples/)
     ... --cases NAME ...                          (some of the cases only)

@@ -9,12 +9,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
-sys.path.insert(0, str(HERE))
 
-from sph3d import data as data_file, lammps_log, plots, provenance  # noqa: E402
-from sph3d.run import EXAMPLES, lmp_env, run_deck  # noqa: E402
-import lammps_sph_peer as peer  # noqa: E402
+from sph3d import data as data_file, lammps_log, plots, provenance
+from sph3d.run import EXAMPLES, lmp_env, run_deck
+import lammps_sph_peer as peer
 
 DAMBREAK = EXAMPLES / "dambreak" / "in.dambreak"
 H_CHANNEL, UB = 2.0, 1.0

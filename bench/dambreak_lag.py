@@ -8,8 +8,8 @@ against the spread. Every run
 records the fluid's energy budget (kinetic + potential + elastic every 0.01 s,
 in.dambreak's OUT.energy, copied beside the result).
 
-    /usr/bin/python3 bench/dambreak_lag.py [--dr 0.04] [--only NAME ...] [--out docs/validation/dambreak_lag]
-    /usr/bin/python3 bench/dambreak_lag.py --reanalyse [--dr 0.04] [--only NAME ...]   (the figures
+    .venv/bin/python bench/dambreak_lag.py [--dr 0.04] [--only NAME ...] [--out docs/validation/dambreak_lag]
+    .venv/bin/python bench/dambreak_lag.py --reanalyse [--dr 0.04] [--only NAME ...]   (the figures
         again from the runs' folders under --work, each run's time kept)
 
 Writes OUT/lag_<dr>.json (every run's figures and summary; rows kept across
@@ -21,19 +21,16 @@ OUT/energy_<dr>_<run>.dat and OUT/lag_<dr>.png (the lags and the energy removed)
 import argparse
 import json
 import shutil
-import sys
 import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
-sys.path.insert(0, str(HERE))
 
-from dambreak_scan import figures  # noqa: E402
-from sph3d import plots  # noqa: E402
-from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak  # noqa: E402
-from sph3d.validate import write_json  # noqa: E402
+from dambreak_scan import figures
+from sph3d import plots
+from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak
+from sph3d.validate import write_json
 
 # name: (the deck's -var options, ranks); every other option at the deck's defaults
 SPREAD = {

@@ -5,11 +5,11 @@ and wall option in turn (issue: artificial viscosity alpha in {0, 0.01, 0.02,
 hydrostatic Fourtakas forms; free-slip walls), each with its errors against
 MARIN (H2, H4, P1) and its run time.
 
-    /usr/bin/python3 bench/dambreak_scan.py [--dr 0.04] [--np 2] [--only NAME ...]
+    .venv/bin/python bench/dambreak_scan.py [--dr 0.04] [--np 2] [--only NAME ...]
         [--out docs/validation/dambreak_scan]
-    /usr/bin/python3 bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 ...
+    .venv/bin/python bench/dambreak_scan.py --convergence 0.08 0.06 0.0275 ...
         (the default options at each dr: OUT/convergence.json, rows added to what is there)
-    /usr/bin/python3 bench/dambreak_scan.py --integrators 0.04 0.0275 [--which euler verlet]
+    .venv/bin/python bench/dambreak_scan.py --integrators 0.04 0.0275 [--which euler verlet]
         (the default options with fix sph3d/euler and with fix sph3d/verlet at each dr, one after
         the other on the same host: OUT/integrators.json, rows added to what is there)
 
@@ -21,17 +21,15 @@ with the end of its log.
 
 import argparse
 import json
-import sys
 import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d import plots  # noqa: E402
-from sph3d.cases.dambreak import validate_dambreak  # noqa: E402
-from sph3d.validate import write_json  # noqa: E402
+from sph3d import plots
+from sph3d.cases.dambreak import validate_dambreak
+from sph3d.validate import write_json
 
 # name: the deck's -var options (every other option at the deck's default:
 # ddiff 0.1 fourtakas, avisc 0, noslip)

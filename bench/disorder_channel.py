@@ -16,7 +16,7 @@ and tools/shear_stress.py's split of the shear stress across the planes 5, 7,
 frames and the 4 planes), with the part of the pressure term that the fluid's
 mean pressure carries (every particle's pressure replaced by the mean). Writes OUT/disorder.json and OUT/disorder.md.
 
-    /usr/bin/python3 bench/disorder_channel.py [--out docs/validation/poiseuille] [--workdir DIR] [--jobs 2]
+    .venv/bin/python bench/disorder_channel.py [--out docs/validation/poiseuille] [--workdir DIR] [--jobs 2]
                                                [--reanalyse]
 """
 
@@ -31,7 +31,6 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
 sys.path.insert(0, str(ROOT / "tools"))
 
 from sph3d import lammps_log, provenance  # noqa: E402

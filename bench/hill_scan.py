@@ -3,7 +3,7 @@
 viscous forms: the convergence with dr and the error against run time
 (issue: three resolutions; K = 20, kvisc lattice and morris).
 
-    /usr/bin/python3 bench/hill_scan.py [--np 2] [--only NAME ...] [--out docs/validation/hill]
+    .venv/bin/python bench/hill_scan.py [--np 2] [--only NAME ...] [--out docs/validation/hill]
 
 Each run is `validate hill --size default` with the run's deck variables
 (1,500 s, 4 rows across the span, every other option the deck's). Writes
@@ -25,11 +25,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d import plots  # noqa: E402
-from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill  # noqa: E402
-from sph3d.validate import write_json  # noqa: E402
+from sph3d import plots
+from sph3d.cases.hill import plot_hill, reanalyse_hill, validate_hill
+from sph3d.validate import write_json
 
 # the runs before 2026-12-16: the wall layers half a spacing behind the floor and the roof (the
 # block decks' layout) and the fluid-mean velocity held at 1.2869e-3 m/s (U_b x 2.035 H over the hill

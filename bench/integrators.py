@@ -8,7 +8,7 @@ sensors, the floating box's draft, the sloshing tank's forced response and free
 period, the wave maker's wave height. (The dam break's pair is
 bench/dambreak_scan.py --integrators; the hill's is not run here: hours.)
 
-    /usr/bin/python3 bench/integrators.py [--only CASE ...] [--np 2] [--out docs/validation/integrators]
+    .venv/bin/python bench/integrators.py [--only CASE ...] [--np 2] [--out docs/validation/integrators]
 
 Writes OUT/quick.json (each case's two summaries; cases kept across
 invocations, so one can be rerun alone) and OUT/quick.md (the table).
@@ -22,9 +22,8 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d.validate import CASES, write_json  # noqa: E402
+from sph3d.validate import CASES, write_json
 
 ORDER = ("poiseuille", "tank", "floating", "sloshing", "wavemaker")
 INTEGRATORS = ("euler", "verlet")

@@ -3,12 +3,10 @@ attaching it to a LAMMPS instance, and converting SPH3D data files for it."""
 
 import ctypes
 import subprocess
-import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "python"))
-from sph3d._library import _address  # noqa: E402
+from sph3d._library import _address
 
 _lib = None
 

@@ -5,7 +5,7 @@
 cluster's network. Writes docs/benchmarks/scaling_model.json and prints the
 table that docs/benchmarks/README.md quotes.
 
-    /usr/bin/python3 bench/scaling_model.py [--latency-us 2] [--bandwidth-gbs 5] [--pack-ns 10]
+    .venv/bin/python bench/scaling_model.py [--latency-us 2] [--bandwidth-gbs 5] [--pack-ns 10]
 
 The model, per step on P ranks with N particles (N_f fluid):
 

@@ -4,7 +4,7 @@ defaults, over five cases, and records for each cell whether it finished, when
 it failed and how, the largest |rho/rho0 - 1| of the fluid, fluid particles
 behind a wall, the largest speed against c0 and the kinetic energy.
 
-    /usr/bin/python3 bench/stability.py [--set full|quick] [--np 2] [--out docs/stability]
+    .venv/bin/python bench/stability.py [--set full|quick] [--np 2] [--out docs/stability]
 
 Cases (bench/in.stability unless said): the tank at rest (20 s), the column
 collapse (1 s), a hard impact (a 0.1 m block onto the floor at 5 m/s, 0.05 s),
@@ -27,11 +27,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "python"))
 
-from sph3d import lammps_log, plots, provenance  # noqa: E402
-from sph3d.cases import dambreak, poiseuille  # noqa: E402
-from sph3d.run import EXAMPLES, run_deck  # noqa: E402
+from sph3d import lammps_log, plots, provenance
+from sph3d.cases import dambreak, poiseuille
+from sph3d.run import EXAMPLES, run_deck
 
 DECK = HERE / "in.stability"
 DEFAULTS = {"cfl": 0.4, "fcoef": 0.25, "c0fac": 10, "hfac": 1.2, "jitter": 0.0, "stab": "fourtakas",

@@ -1,16 +1,14 @@
 """Shared helpers: real Debian lmp / Open MPI / python3-lammps runs, no mocks."""
 
 import os
-import sys
 from pathlib import Path
 
 import pytest
 
+import sph3d    # installed into .venv by make setup (pyproject.toml)
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
-sys.path.insert(0, str(ROOT / "python"))
-
-import sph3d  # noqa: E402
 
 PREAMBLE = ('python sph3d_load input 1 SELF format p here "from sph3d import sph3d_load"\n'
             'python sph3d_load invoke\n')

@@ -35,8 +35,6 @@ def test_stock_lmp_serial_and_mpirun(tmp_path):
 
 
 PYRUN = r"""
-import sys
-sys.path.insert(0, %(py)r)
 from lammps import lammps
 import sph3d
 L = lammps(cmdargs=["-log", "none", "-screen", "none", "-var", "dr", "0.02"])
@@ -57,7 +55,7 @@ def test_python_attach_gives_same_run(tmp_path):
     (tmp_path / "lmp").mkdir()
     deck = tmp_path / "py" / "in.deck"
     deck.write_text(deck_text("out.dump"))
-    script = PYRUN % {"py": str(ROOT / "python"), "deck": str(deck)}
+    script = PYRUN % {"deck": str(deck)}
     p = subprocess.run(["/usr/bin/python3", "-c", script], cwd=tmp_path / "py", env=env(),
                        capture_output=True, text=True, timeout=600)
     assert p.returncode == 0 and "OK" in p.stdout, p.stdout + p.stderr

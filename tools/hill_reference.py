@@ -5,7 +5,7 @@ laminar, 2-D (one cell across, empty faces), cyclic in x, the bulk velocity
 held by meanVelocityForce, on the geometry of sph3d.geometry.hill_floor, at
 Re = U_b H/nu = 50 on the crest bulk velocity (shared/data/hill/README.md).
 
-    /usr/bin/python3 tools/hill_reference.py [--meshes 126x64 252x128] [--work out/hill_ref]
+    .venv/bin/python tools/hill_reference.py [--meshes 126x64 252x128] [--work out/hill_ref]
         [--out examples/hill/reference]
 
 For each mesh NXxNZ it writes OUT/profiles_NXxNZ.csv (station x/H, height above
@@ -21,16 +21,14 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python"))
-from sph3d.cases.hill import first_bubble  # noqa: E402
-from sph3d.geometry import HILL_H, HILL_L, HILL_TOP, hill_floor  # noqa: E402
+from sph3d.cases.hill_fields import first_bubble
+from sph3d.geometry import HILL_H, HILL_L, HILL_TOP, hill_floor
 
 NU = 1.0e-6
 UB = 1.785e-3                      # bulk velocity over the crest (2.035 H), Re = 50

@@ -9,7 +9,8 @@ SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
 
 pkgs="lammps liblammps-dev python3-lammps openmpi-bin libopenmpi-dev cmake g++ make
-      python3-pytest python3-numpy python3-mdanalysis python3-matplotlib python3-meshio xz-utils dpkg-dev time"
+      python3-pytest python3-numpy python3-mdanalysis python3-matplotlib python3-meshio xz-utils dpkg-dev time
+      python3-venv python3-setuptools python3-wheel"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -52,5 +53,16 @@ if [ ! -f "$dest/src/version.h" ] || [ ! -d "$dest/src/fmt" ]; then
   mv "$tmp"/*/src "$dest/src"
   rm -rf "$tmp"
   echo "$srcver" > "$dest/debian-version"
+fi
+# The Python layer, editable, in the checkout's .venv: Debian's python3 with its packages
+# (--system-site-packages: python3-lammps, numpy, MDAnalysis), pyproject.toml's package on top, so that
+# bench/ and tools/ import sph3d with nothing on sys.path. Offline: no index, no build isolation.
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+if ! "$repo/.venv/bin/python" -c "import sph3d, lammps" >/dev/null 2>&1 || \
+   [ "$("$repo/.venv/bin/python" -c 'import sph3d, os; print(os.path.dirname(sph3d.__file__))' 2>/dev/null)" != "$repo/python/sph3d" ]; then
+  echo "setup: the Python package into $repo/.venv" >&2
+  rm -rf "$repo/.venv"
+  /usr/bin/python3 -m venv --system-site-packages "$repo/.venv" >&2
+  "$repo/.venv/bin/python" -m pip install -q --no-deps --no-build-isolation --no-index -e "$repo" >&2
 fi
 echo "$dest/src"

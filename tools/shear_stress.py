@@ -17,9 +17,9 @@ that the fluid below the plane gives the fluid above it, per area, is
 the fluid particles within 2 dr of it. Averaged over the dump's last frames.
 
     channel: examples/poiseuille dumps (id type x y z vx vy vz rho), planes c in dr
-        /usr/bin/python3 tools/shear_stress.py channel DUMP --N 24 --nu 0.04 --c0 15 [--planes 5 7 17 19]
+        .venv/bin/python tools/shear_stress.py channel DUMP --N 24 --nu 0.04 --c0 15 [--planes 5 7 17 19]
     hill: a hill run's tail dump (id x y z vx vz vy rho), the flat floor 2.6 < x/H < 6.4, planes c in H
-        /usr/bin/python3 tools/shear_stress.py hill RUNDIR [--planes 0.3 0.5 2.3 2.6]
+        .venv/bin/python tools/shear_stress.py hill RUNDIR [--planes 0.3 0.5 2.3 2.6]
 
 (docs/validation, the hill: a sheared disordered particle
 arrangement carries part of its shear stress through the pressure term.)
@@ -27,15 +27,13 @@ arrangement carries part of its shear stress through the pressure term.)
 
 import argparse
 import collections
-import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from viscous_operator import kernel  # noqa: E402  (it puts python/ on the path)
-from sph3d import data  # noqa: E402
-from sph3d.dump import frames as read_frames  # noqa: E402
+from viscous_operator import kernel
+from sph3d import data
+from sph3d.dump import frames as read_frames
 
 
 def frames(path, last):

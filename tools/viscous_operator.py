@@ -18,7 +18,7 @@ filled exactly) beside it, and for u_x(y) and u_z(x) as well (the arrangement
 may not be isotropic). The tail frame's densities are not in the dump: rho0 is
 used, which the runs hold within 0.3 %.
 
-    /usr/bin/python3 tools/viscous_operator.py RUNDIR [--frame -1] [--K 20]
+    .venv/bin/python tools/viscous_operator.py RUNDIR [--frame -1] [--K 20]
 
 RUNDIR holds hill.data (the particles as read) and hill.tail.dump (or
 hill.dump), as bench/hill_scan.py leaves them (docs/validation, the
@@ -26,15 +26,13 @@ hill).
 """
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from sph3d import data  # noqa: E402
-from sph3d.analysis import kernel_dWdr, kernel_W  # noqa: E402
-from sph3d.cases.hill import id_sorted_frames  # noqa: E402
+from sph3d import data
+from sph3d.analysis import kernel_dWdr, kernel_W
+from sph3d.cases.hill import id_sorted_frames
 
 
 def kernel(r, h):

@@ -14,17 +14,14 @@ pressure, which a background pressure raises. Printed per pascal, at several
 heights and lateral positions, beside the hill's viscous and driving
 accelerations (docs/validation, the hill).
 
-    /usr/bin/python3 tools/wall_corrugation.py [--dr 0.002]
+    .venv/bin/python tools/wall_corrugation.py [--dr 0.002]
 """
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from sph3d.analysis import kernel_dWdr as dwdr  # noqa: E402  (the M5 kernel's dW/dr, src/SPH3D/sph3d_kernel.h)
+from sph3d.analysis import kernel_dWdr as dwdr  # (the M5 kernel's dW/dr, src/SPH3D/sph3d_kernel.h)
 
 
 def wall_force(pos, dr, h, P=1.0, rho0=1000.0, layers=4):
