@@ -125,27 +125,33 @@ def peer_dambreak(cfg, work, dr, tend, nprocs, pstyle, alpha, dtf):
     th = np.array(r["thermo"])
     lost = int(th[0, 2] - th[:, 2].min()) if len(th) else None
     return dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                fluid_lost=lost, dtf=dtf, pair_style="sph/taitwater" if pstyle == "monaghan" else
-                "sph/taitwater/morris", alpha=alpha if pstyle == "monaghan" else None)
+                fluid_lost=lost, _fluid0=int(th[0, 2]) if len(th) else None, dtf=dtf,
+                pair_style="sph/taitwater" if pstyle == "monaghan" else "sph/taitwater/morris",
+                alpha=alpha if pstyle == "monaghan" else None)
+
+
+def kept(r, fluid0, share):
+    """Whether a peer run kept its fluid: lost no more than share of it (a count from its thermo)."""
+    return r["fluid_lost"] is not None and r["rms"] is not None and r["fluid_lost"] <= share * fluid0
 
 
 def peer_at_its_best(cfg, work, tend, nprocs):
-    """The peer's setting (sph/taitwater's alpha and its step) by its own measure: at the coarsest dr, each
-    alpha of the scan at the largest step of the scan with which it keeps all its fluid; of those, the lowest
-    mean H2/H4 RMS. Returns (alpha, dtf, the scan's rows)."""
+    """The peer's setting (sph/taitwater's alpha and its step) by its own measure, at the coarsest dr: each
+    alpha of the scan at the largest step of the scan with which it keeps its fluid (loses no more than
+    cfg["peer_kept_share"] of it); of those, the lowest mean H2/H4 RMS; where none keeps it, the run that
+    lost the least. Returns (the chosen row, the scan's rows)."""
     dr = max(cfg["peer_dambreak_dr"])
-    rows, best = [], None
+    rows = []
     for alpha in cfg["peer_alpha_scan"]:
         for dtf in sorted(cfg["peer_dtf_scan"], reverse=True):
             r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
+            r["fluid_start"] = r.pop("_fluid0")
             rows.append(r)
-            if r["fluid_lost"] == 0 and r["rms"] is not None:
-                if best is None or r["rms"] < best["rms"]:
-                    best = r
+            if kept(r, r["fluid_start"], cfg["peer_kept_share"]):
                 break
-    if best is None:
-        raise RuntimeError("bench: the peer kept its fluid at no alpha and step of the scan")
-    return best["alpha"], best["dtf"], rows
+    good = [r for r in rows if kept(r, r["fluid_start"], cfg["peer_kept_share"])]
+    best = min(good, key=lambda r: r["rms"]) if good else min(rows, key=lambda r: (r["fluid_lost"], r["rms"] or 1e9))
+    return best, rows
 
 
 def part_dambreak(cfg, work, out):
@@ -166,12 +172,12 @@ def part_dambreak(cfg, work, out):
             rows.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
                              fluid_lost=int(chk[0, 1] - chk[:, 1].min())))
         series["SPH3D (fix sph3d/%s)" % integrator] = rows
-    alpha, dtf, scan = peer_at_its_best(cfg, work, tend, nprocs)
+    best, scan = peer_at_its_best(cfg, work, tend, nprocs)
+    alpha, dtf = best["alpha"], best["dtf"]
     rows_b = []
     for dr in cfg["peer_dambreak_dr"]:
-        r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
-        if r["fluid_lost"]:    # the coarse dr's stable step is not this one's: half of it, recorded as such
-            r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, 0.5 * dtf)
+        r = best if dr == best["dr"] else peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
+        r["fluid_start"] = r.pop("_fluid0", r.get("fluid_start"))
         rows_b.append(r)
     series["LAMMPS SPH package (sph/taitwater)"] = rows_b
     res = write(out, "error_runtime_dambreak",
@@ -179,10 +185,13 @@ def part_dambreak(cfg, work, out):
                          "RMS against the experiment over 0-%g s (heights by compute sph3d/probe's definition for "
                          "both codes); SPH3D with the deck's defaults at its adaptive step, with each integrator; "
                          "the peer with pair sph/taitwater (Monaghan's artificial viscosity) at the alpha and fixed "
-                         "step h/c0 of peer_scan (at dr %g: for each alpha the largest step of %s keeping all "
-                         "its fluid, then the lowest error)" % (
-                             tend, nprocs, tend, max(cfg["peer_dambreak_dr"]), cfg["peer_dtf_scan"]),
+                         "step h/c0 of peer_scan (at dr %g: for each alpha the largest step of %s keeping its "
+                         "fluid, no more than %g of it lost, then the lowest error; where none keeps it, the "
+                         "least lost)" % (tend, nprocs, tend, max(cfg["peer_dambreak_dr"]), cfg["peer_dtf_scan"],
+                                          cfg["peer_kept_share"]),
                  "peer_setting": {"pair_style": "sph/taitwater", "alpha": alpha, "dtf": dtf,
+                                  "kept_share": cfg["peer_kept_share"],
+                                  "kept": kept(best, best["fluid_start"], cfg["peer_kept_share"]),
                                   "integrator": "fix sph (velocity Verlet), fix sph/stationary walls"},
                  "peer_scan": scan, "series": series})
     p = plt()

@@ -93,12 +93,16 @@ def test_skin_and_error_runtime_fields(bench_out):
     d = load(bench_out, "error_runtime_dambreak")
     assert set(d["series"]) == {"SPH3D (fix sph3d/euler)", "SPH3D (fix sph3d/verlet)",
                                 "LAMMPS SPH package (sph/taitwater)"}
-    # the peer's setting is one its scan ran and kept all its fluid with, at its lowest error of those
+    # the peer's setting is one its scan ran: the lowest error of those that kept their fluid (or, where
+    # none did, the least lost)
     ps, scan = d["peer_setting"], d["peer_scan"]
-    kept = [r for r in scan if r["fluid_lost"] == 0 and r["rms"] is not None]
-    assert any(r["alpha"] == ps["alpha"] and r["dtf"] == ps["dtf"] for r in kept)
-    assert min(r["rms"] for r in kept) == min(r["rms"] for r in kept if r["alpha"] == ps["alpha"] and
-                                              r["dtf"] == ps["dtf"])
+    good = [r for r in scan if r["rms"] is not None and r["fluid_lost"] <= ps["kept_share"] * r["fluid_start"]]
+    chosen = [r for r in scan if r["alpha"] == ps["alpha"] and r["dtf"] == ps["dtf"]]
+    assert len(chosen) == 1 and ps["kept"] == bool(good)
+    if good:
+        assert chosen[0]["rms"] == min(r["rms"] for r in good)
+    else:
+        assert chosen[0]["fluid_lost"] == min(r["fluid_lost"] for r in scan)
     for rows in d["series"].values():
         assert len(rows) >= 3
         assert all(positive(r["loop_s"]) and r["rms"] is not None and math.isfinite(r["rms"]) for r in rows)

@@ -437,12 +437,17 @@ def t_bench_error(rec):
     ps = rec["bench_error_dambreak"].get("peer_setting")
     if ps:
         scan = rec["bench_error_dambreak"]["peer_scan"]
-        peer = ("The dam break's peer: `pair_style %s` at α = %g and a fixed step %g h/c₀, the lowest error of "
-                "its scan that kept all its fluid (α %s, each at the largest step of %s h/c₀ that kept it, at δr "
-                "%g m); the channel's peer `sph/taitwater/morris` (a laminar viscosity). " % (
-                    ps["pair_style"], ps["alpha"], ps["dtf"], ", ".join("%g" % a for a in
-                                                                       sorted({r["alpha"] for r in scan})),
-                    ", ".join("%g" % d for d in sorted({r["dtf"] for r in scan}, reverse=True)), scan[0]["dr"]))
+        peer = ("The dam break's peer: `pair_style %s` at α = %g and a fixed step %g h/c₀, %s (α %s, each at the "
+                "largest step of %s h/c₀ that kept its fluid, at most %g %% of it lost, at δr %g m); the fluid it "
+                "lost at each δr: %s; the channel's peer `sph/taitwater/morris` (a laminar viscosity). " % (
+                    ps["pair_style"], ps["alpha"], ps["dtf"],
+                    "the lowest error of its scan that kept its fluid" if ps["kept"] else
+                    "of its scan the run that lost the least fluid (none kept it)",
+                    ", ".join("%g" % a for a in sorted({r["alpha"] for r in scan})),
+                    ", ".join("%g" % d for d in sorted({r["dtf"] for r in scan}, reverse=True)),
+                    100 * ps["kept_share"], scan[0]["dr"],
+                    ", ".join("%.1f %% at %g m" % (100.0 * r["fluid_lost"] / r["fluid_start"], r["dr"])
+                              for r in rec["bench_error_dambreak"]["series"]["LAMMPS SPH package (sph/taitwater)"])))
     else:
         peer = "The peer ran `sph/taitwater/morris` only (no artificial viscosity), which loses fluid through the " \
                "dam break's walls. "
