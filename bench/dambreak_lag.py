@@ -21,16 +21,18 @@ OUT/energy_<dr>_<run>.dat and OUT/lag_<dr>.png (the lags and the energy removed)
 import argparse
 import json
 import shutil
+import sys
 import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 
-from dambreak_scan import figures
-from sph3d import plots
-from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak
-from sph3d.validate import write_json
+sys.path.insert(0, str(HERE))    # its sibling dambreak_scan, also when sph3d.report loads this file as a module
+from dambreak_scan import figures  # noqa: E402
+from sph3d import plots  # noqa: E402
+from sph3d.cases.dambreak import reanalyse_dambreak, validate_dambreak  # noqa: E402
+from sph3d.validate import write_json  # noqa: E402
 
 # name: (the deck's -var options, ranks); every other option at the deck's defaults
 SPREAD = {
