@@ -32,8 +32,7 @@ SIZES = {
         "dambreak_dr": [0.08, 0.06, 0.05, 0.04], "dambreak_tend": 6.0,
         # the peer: sph/taitwater, its alpha and step scanned at the coarsest dr (bench_accuracy.peer_at_its_best;
         # the package's water_collapse example: alpha 1.0, dt 0.1 cutoff/c0 = 0.25 h/c0 here). Its walls
-        # leak: at alpha 0.03 it lost 9 % of its fluid at 0.25 h/c0 and 93 % at 0.4 (dr 0.08, 6 s): "kept"
-        # is no more than 1 % lost
+        # leak at low alpha and large steps (CHANGELOG, 2026-12-22): "kept" is no more than 1 % lost
         "peer_dambreak_dr": [0.08, 0.06, 0.05], "peer_alpha_scan": [0.1, 1.0],
         "peer_dtf_scan": [0.25, 0.1], "peer_kept_share": 0.01,
         "papercase": "paper",                # the paper's full case: validate dambreak --size paper
