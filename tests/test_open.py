@@ -2,8 +2,8 @@
 H/dr = 10, L = 4 H, Re = 20, two flow-through times L/ub from the developed
 profile), real lmp runs: nothing lost, the fluid neither fills nor drains, the
 profile between L/4 and 3L/4 stays Poiseuille's, the inlet's extrapolated density
-is the Poiseuille pressure drop's, 1 = 2 ranks bitwise with summation ordered, a
-restart goes on as the run would, and every bad input a named error."""
+is the Poiseuille pressure drop's, 1 = 2 ranks bitwise with summation ordered (also
+with rcb load balancing), a restart goes on as the run would, and every bad input a named error."""
 
 import struct
 
@@ -103,6 +103,41 @@ def test_one_and_two_ranks_bitwise_with_summation_ordered(tmp_path):
     assert np.array_equal(fa["data"], fb["data"])    # %.17g: every bit
 
 
+def test_load_balancing_keeps_the_run_bitwise(tmp_path):
+    """comm_style tiled with fix balance rcb every 50 steps on 2 ranks, the sub-domains following the particles
+    made at the inlet and deleted at the outlet: the same bits as 1 rank (a particle made on no rank, or on two,
+    or an ID out of order would change the count or the bits)."""
+    a, pa = channel(tmp_path / "1", summation="ordered", tend=1.5)
+    b, pb = channel(tmp_path / "2", np_=2, summation="ordered", tend=1.5, balance="rcb")
+    log = (tmp_path / "2" / "log.lammps").read_text()
+    imb = float(log.split("balance: imbalance factor ")[1].split()[0])
+    assert 1.0 <= imb <= 1.1    # rcb cuts at equal counts: within fix balance's 1.0 threshold to a few particles
+    assert np.array_equal(a["v_np"], b["v_np"]) and b["f_in[3]"][-1] > 0 and b["f_out[4]"][-1] > 0
+    fa, fb = dump.frame(pa, -1), dump.frame(pb, -1)
+    assert np.array_equal(fa["data"], fb["data"])
+
+
+def test_an_atom_style_inflow_is_the_parabolic_one(tmp_path):
+    """inflow atom: Poiseuille's profile as an atom-style variable of z (the speed at each buffer particle; each
+    column's rear where its rear-most particle is) against inflow parabolic (a number times the fix's own
+    parabola), 1.5 s. The speeds agree to round-off, so the two runs make the same particles (a column's
+    refill may fall a step apart where its rear meets dr to round-off: at most one particle a column) and the
+    velocity profile between L/4 and 3L/4 agrees far below 1e-3 u_max (a step's shift of a refill moves a
+    particle by u dt < 0.01 dr)."""
+    a, pa = channel(tmp_path / "p", tend=1.5)
+    b, pb = channel(tmp_path / "a", tend=1.5, inflow="atom")
+    ncols = (N - 1) * NXY
+    assert b["f_in[3]"][-1] > ncols    # particles made at every column
+    assert abs(a["f_in[3]"][-1] - b["f_in[3]"][-1]) <= ncols and abs(a["f_in[1]"][-1] - b["f_in[1]"][-1]) <= ncols
+    prof = []
+    for p in (pa, pb):
+        c = dump.columns(dump.frame(p, -1))
+        m = (c["type"] == 1) & (c["x"] > 0.25 * LH * H) & (c["x"] < 0.75 * LH * H)
+        k = np.round(c["z"][m] / DR).astype(int)
+        prof.append(np.array([c["vx"][m][k == j].mean() for j in range(1, N)]))
+    assert np.abs(prof[0] - prof[1]).max() < 1e-3 * 1.5 * UB, np.abs(prof[0] - prof[1]).max()
+
+
 def test_a_restart_goes_on_as_the_run(tmp_path):
     """0.8 s, a restart, 0.8 s more against 1.6 s straight: the same particles (IDs, types) and state to
     round-off: the restart's first list build orders the sums anew (1e-16 relative a step, kept far
@@ -151,7 +186,12 @@ BAD = [
      "fix sph3d/open: the buffer's depth 0.4 is thinner than twice the kernel's support"),
     (OUTLET, OUTLET.replace("${L}", "$(v_L+0.2)"), "(and dr beyond) is not inside the box on its axis"),
     (INLET, IN + "${depth} ${dr} velocity v_nope", "fix sph3d/open: variable nope does not exist"),
-    (INLET, IN + "${depth} ${dr} velocity v_ux", "fix sph3d/open: variable ux is not equal-style"),
+    (INLET, "variable us string 1\n" + IN + "${depth} ${dr} velocity v_us",
+     "fix sph3d/open: variable us is neither equal- nor atom-style"),
+    (INLET, IN + "${depth} ${dr} velocity v_ux parabolic z 0 1",
+     "fix sph3d/open: parabolic with the atom-style variable ux: the variable gives the profile"),
+    (INLET, "variable un atom -1+0*x\n" + IN + "${depth} ${dr} velocity v_un",
+     "fix sph3d/open: atom-style variable un gives a buffer particle a negative (or NaN) inward speed"),
     (INLET, INLET.replace("inbuf", "solid"), "holds particles of a type that is not fluid (pair_coeff ... fluid)"),
     (INLET, INLET.replace("inbuf", "fluid").replace(" fluidgroup fluid", ""), "particles of group fluid are also in group step of fix step"),
     (INLET, INLET.replace("inbuf", "outbuf"), "particles of group outbuf lie outside the buffer (0 to 0.7 outward"),

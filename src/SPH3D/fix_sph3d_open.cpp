@@ -55,7 +55,7 @@ static const double OPEN_TAG = 53504834.0, OPEN_VERSION = 1.0;
 /* ---------------------------------------------------------------------- */
 
 FixSPH3DOpen::FixSPH3DOpen(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), uconst(0.0), uvar(nullptr), ivar(-1), profile(0), plo{0.0, 0.0}, phi{0.0, 0.0},
+    Fix(lmp, narg, arg), uconst(0.0), uvar(nullptr), ivar(-1), atomvar(0), profile(0), plo{0.0, 0.0}, phi{0.0, 0.0},
     extrapolate(0), pset(0.0), pair(nullptr), integ(nullptr), igbit(0), joinbits(0), rho_buffer(0.0), reach(0.0),
     cols_ready(0), through{0.0, 0.0}, made(0.0), removed(0.0)
 {
@@ -174,8 +174,12 @@ void FixSPH3DOpen::init()
   if (uvar) {
     ivar = input->variable->find(uvar);
     if (ivar < 0) error->all(FLERR, "fix sph3d/open: variable {} does not exist", uvar);
-    if (!input->variable->equalstyle(ivar))
-      error->all(FLERR, "fix sph3d/open: variable {} is not equal-style", uvar);
+    atomvar = input->variable->atomstyle(ivar);
+    if (!atomvar && !input->variable->equalstyle(ivar))
+      error->all(FLERR, "fix sph3d/open: variable {} is neither equal- nor atom-style", uvar);
+    if (atomvar && profile)
+      error->all(FLERR, "fix sph3d/open: parabolic with the atom-style variable {}: the variable gives the "
+                 "profile (drop parabolic)", uvar);
   }
   int bad = 0, both = 0;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -278,7 +282,8 @@ void FixSPH3DOpen::initial_integrate(int /*vflag*/)
   const double dt = update->dt;
   double **x = atom->x, **v = atom->v;
   const int *mask = atom->mask;
-  const double u = inlet ? speed() : 0.0;
+  const double u = (inlet && !atomvar) ? speed() : 0.0;
+  if (inlet && atomvar) speeds_at_particles();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     atom->rho[i] = rho_buffer;
@@ -286,11 +291,12 @@ void FixSPH3DOpen::initial_integrate(int /*vflag*/)
       for (int k = 0; k < 3; k++) x[i][k] += dt * v[i][k];
       continue;
     }
-    v[i][axis] = -out_sign * u * shape(x[i]);
+    v[i][axis] = -out_sign * (atomvar ? uatom[i] : u * shape(x[i]));
     v[i][t1axis] = v[i][t2axis] = 0.0;
     x[i][axis] += dt * v[i][axis];
   }
-  if (inlet)
+  if (inlet && atomvar) move_columns_atom();
+  else if (inlet)
     for (Column &c : cols) {
       double r[3];
       r[t1axis] = c.t1;
@@ -401,5 +407,6 @@ void FixSPH3DOpen::restart(char *buf)
     const double *c = list + 8 + 5 * k;
     cols.push_back(Column{c[0], c[1], c[2], c[3], (int) c[4]});
   }
+  index_columns();
   cols_ready = inlet;
 }

@@ -8,6 +8,9 @@
 #include "atom.h"
 #include "fix.h"
 
+#include <cmath>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -38,8 +41,10 @@ class FixSPH3DOpen : public Fix {
   double out_sign;            // +1: the buffer on the hi side of the plane, -1: lo
   double plane, depth, dr;
   double uconst;              // the inlet's speed (m/s inward), unless a variable gives it
-  char *uvar;                 // equal-style variable of the speed (or null)
+  char *uvar;                 // equal- or atom-style variable of the speed (or null)
   int ivar;
+  int atomvar;                // 1: uvar is atom-style (the speed at each buffer particle)
+  std::vector<double> uatom;  // its values at the particles
   int profile;                // 0 uniform, 1 parabolic across t1, 2 parabolic across t1 and t2
   double plo[2], phi[2];      // the parabola's bounds on t1 (and t2)
   int extrapolate;            // 1: the buffer's density the mean of the fluid within the support
@@ -51,6 +56,7 @@ class FixSPH3DOpen : public Fix {
   double rho_buffer;          // the density the buffer's particles carry this step
   double reach;               // the kernel's support, support * h
   std::vector<Column> cols;   // inlet only; the same on every rank
+  std::map<std::pair<long long, long long>, int> colkey;    // a column's index by its transverse position
   int cols_ready;
   double through[2];          // this rank's particles and mass that went through the plane (net)
   double made, removed;       // this rank's particles created, deleted
@@ -59,6 +65,13 @@ class FixSPH3DOpen : public Fix {
   double mass_of(int i) const { return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]; }
   double outward(const double *x) const { return out_sign * (x[axis] - plane); }
   void build_columns();
+  std::pair<long long, long long> key_of(double t1, double t2) const
+  {
+    return {std::llround(t1 / (0.1 * dr)), std::llround(t2 / (0.1 * dr))};
+  }
+  void index_columns();
+  void speeds_at_particles();    // atom-style: uatom at every particle of the group
+  void move_columns_atom();      // atom-style: each column's rear where its rear particle is
   void measure_density(int check);
   void check_buffer();
 };

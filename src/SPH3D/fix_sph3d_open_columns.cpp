@@ -10,9 +10,11 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "input.h"
 #include "modify.h"
 #include "pair_sph3d.h"
 #include "update.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,10 +43,9 @@ void FixSPH3DOpen::build_columns()
   std::vector<double> every(offsets[nprocs - 1] + counts[nprocs - 1]);
   MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, every.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
   std::map<std::pair<long long, long long>, Column> found;
-  const double key = 0.1 * dr;
   for (size_t k = 0; k < every.size(); k += 4) {
     const double e = every[k + 2];    // in the buffer: check_buffer() came first
-    const auto id = std::make_pair(std::llround(every[k] / key), std::llround(every[k + 1] / key));
+    const auto id = key_of(every[k], every[k + 1]);
     auto it = found.find(id);
     if (it == found.end()) found[id] = Column{every[k], every[k + 1], e, e, (int) every[k + 3]};
     else if (e > it->second.e) it->second.e = it->second.e0 = e;
@@ -54,7 +55,48 @@ void FixSPH3DOpen::build_columns()
   if (cols.empty())
     error->all(FLERR, "fix sph3d/open: the inlet's group {} has no particles: fill the buffer (a lattice of "
                "spacing dr, {} deep)", group->names[igroup], depth);
+  index_columns();
   cols_ready = 1;
+}
+
+void FixSPH3DOpen::index_columns()
+{
+  colkey.clear();
+  for (size_t k = 0; k < cols.size(); k++) colkey[key_of(cols[k].t1, cols[k].t2)] = (int) k;
+}
+
+/* ----------------------------------------------------------------------
+   an atom-style speed: its value at each particle of the group (an error
+   where it is negative), and each column's rear where its rear-most
+   particle now is (the columns move at their particles' own speeds)
+------------------------------------------------------------------------- */
+
+void FixSPH3DOpen::speeds_at_particles()
+{
+  if ((int) uatom.size() < atom->nmax) uatom.resize(atom->nmax);
+  input->variable->compute_atom(ivar, igroup, uatom.data(), 1, 0);
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && !(uatom[i] >= 0.0)) bad = 1;
+  int all = 0;
+  MPI_Allreduce(&bad, &all, 1, MPI_INT, MPI_MAX, world);
+  if (all)
+    error->all(FLERR, "fix sph3d/open: atom-style variable {} gives a buffer particle a negative (or NaN) inward "
+               "speed at step {}: it must be >= 0", uvar, update->ntimestep);
+}
+
+void FixSPH3DOpen::move_columns_atom()
+{
+  std::vector<double> rear(cols.size(), -1e300), all(cols.size());
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      const double *x = atom->x[i];
+      auto it = colkey.find(key_of(x[t1axis], x[t2axis]));
+      if (it != colkey.end()) rear[it->second] = std::max(rear[it->second], outward(x));
+    }
+  MPI_Allreduce(rear.data(), all.data(), (int) rear.size(), MPI_DOUBLE, MPI_MAX, world);
+  for (size_t k = 0; k < cols.size(); k++)
+    if (all[k] > -1e300) cols[k].e = all[k];
 }
 
 /* ----------------------------------------------------------------------
@@ -85,7 +127,8 @@ void FixSPH3DOpen::pre_exchange()
   for (int i = 0; i < atom->nlocal; i++) maxtag = std::max(maxtag, atom->tag[i]);
   MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (inlet) {
-    const double u = speed();
+    const double u = atomvar ? 0.0 : speed();
+    const int first = atom->nlocal;
     const double *lo = domain->sublo, *hi = domain->subhi;
     for (Column &c : cols)
       while (c.e0 - c.e >= dr) {
@@ -97,7 +140,9 @@ void FixSPH3DOpen::pre_exchange()
         const tagint tag = maxtag_all + (++ncreate);
         bool own = true;
         for (int k = 0; k < 3; k++) {
-          const bool top = comm->myloc[k] == comm->procgrid[k] - 1;
+          // [lo, hi), and hi too on the sub-domains at the box's upper edge (brick or tiled layout)
+          const bool top = comm->layout == Comm::LAYOUT_TILED ? comm->mysplit[k][1] == 1.0
+                                                               : comm->myloc[k] == comm->procgrid[k] - 1;
           if (r[k] < lo[k] || r[k] > hi[k] || (r[k] == hi[k] && !top)) own = false;
         }
         if (!own) continue;
@@ -111,6 +156,10 @@ void FixSPH3DOpen::pre_exchange()
         atom->drho[n] = 0.0;
         modify->create_attribute(n);
       }
+    if (atomvar) {    // the new particles' speeds from the variable at their positions
+      speeds_at_particles();
+      for (int i = first; i < atom->nlocal; i++) atom->v[i][axis] = -out_sign * uatom[i];
+    }
   }
   if (comm->me == 0) made += ncreate;
   removed += ndel;
