@@ -125,14 +125,14 @@ def peer_dambreak(cfg, work, dr, tend, nprocs, pstyle, alpha, dtf):
     th = np.array(r["thermo"])
     lost = int(th[0, 2] - th[:, 2].min()) if len(th) else None
     return dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                fluid_lost=lost, _fluid0=int(th[0, 2]) if len(th) else None, dtf=dtf,
+                fluid_lost=lost, fluid_start=int(th[0, 2]) if len(th) else None, dtf=dtf,
                 pair_style="sph/taitwater" if pstyle == "monaghan" else "sph/taitwater/morris",
                 alpha=alpha if pstyle == "monaghan" else None)
 
 
-def kept(r, fluid0, share):
-    """Whether a peer run kept its fluid: lost no more than share of it (a count from its thermo)."""
-    return r["fluid_lost"] is not None and r["rms"] is not None and r["fluid_lost"] <= share * fluid0
+def kept(r, share):
+    """Whether a peer run kept its fluid: lost no more than share of it (counts from its thermo)."""
+    return r["fluid_lost"] is not None and r["rms"] is not None and r["fluid_lost"] <= share * r["fluid_start"]
 
 
 def peer_at_its_best(cfg, work, tend, nprocs):
@@ -145,11 +145,10 @@ def peer_at_its_best(cfg, work, tend, nprocs):
     for alpha in cfg["peer_alpha_scan"]:
         for dtf in sorted(cfg["peer_dtf_scan"], reverse=True):
             r = peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
-            r["fluid_start"] = r.pop("_fluid0")
             rows.append(r)
-            if kept(r, r["fluid_start"], cfg["peer_kept_share"]):
+            if kept(r, cfg["peer_kept_share"]):
                 break
-    good = [r for r in rows if kept(r, r["fluid_start"], cfg["peer_kept_share"])]
+    good = [r for r in rows if kept(r, cfg["peer_kept_share"])]
     best = min(good, key=lambda r: r["rms"]) if good else min(rows, key=lambda r: (r["fluid_lost"], r["rms"] or 1e9))
     return best, rows
 
@@ -176,9 +175,8 @@ def part_dambreak(cfg, work, out):
     alpha, dtf = best["alpha"], best["dtf"]
     rows_b = []
     for dr in cfg["peer_dambreak_dr"]:
-        r = best if dr == best["dr"] else peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha, dtf)
-        r["fluid_start"] = r.pop("_fluid0", r.get("fluid_start"))
-        rows_b.append(r)
+        rows_b.append(best if dr == best["dr"] else peer_dambreak(cfg, work, dr, tend, nprocs, "monaghan", alpha,
+                                                                  dtf))
     series["LAMMPS SPH package (sph/taitwater)"] = rows_b
     res = write(out, "error_runtime_dambreak",
                 {"what": "MARIN dam break, %g s, %d ranks (weighted rcb balancing); error = mean of the H2 and H4 "
@@ -191,7 +189,7 @@ def part_dambreak(cfg, work, out):
                                           cfg["peer_kept_share"]),
                  "peer_setting": {"pair_style": "sph/taitwater", "alpha": alpha, "dtf": dtf,
                                   "kept_share": cfg["peer_kept_share"],
-                                  "kept": kept(best, best["fluid_start"], cfg["peer_kept_share"]),
+                                  "kept": kept(best, cfg["peer_kept_share"]),
                                   "integrator": "fix sph (velocity Verlet), fix sph/stationary walls"},
                  "peer_scan": scan, "series": series})
     p = plt()

@@ -69,19 +69,6 @@ def shedding(t, cl, d_over_u):
             "st_spectrum_error": st / (0.5 * sum(REFERENCE["re100"]["st"])) - 1}
 
 
-def reanalyse(res):
-    """The figures a later version of run_cylinder adds, from a record's own series (its runs unchanged)."""
-    for r in res["runs"].values():
-        if "cd_max" in r and "st_spectrum" not in r:
-            s, (lo, hi) = r["series"], r["window"]
-            t, cl = np.asarray(s["t"]), np.asarray(s["cl"])
-            w = (t >= lo) & (t <= hi)
-            # D/U: the record's St over its crossing frequency, St = f D / U
-            d_over_u = r["st"] * zero_crossing_period(t[w], cl[w] - cl[w].mean())[0]
-            r.update(shedding(t[w], cl[w], d_over_u))
-    return res
-
-
 def run_cylinder(workdir, nprocs=2, **variables):
     wd = Path(workdir)
     res = run_deck(DECK, wd, variables=variables, nprocs=nprocs)
