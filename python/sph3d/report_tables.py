@@ -241,6 +241,8 @@ def t_cylinder(rec):
         if "cd" in r:    # steady (2D-1)
             got = "c_D %.3f (%s), c_L %.3f, Δp %.4f (%s); drift of c_D %+.3f" % (
                 r["cd"], pct(r["cd_error"]), r["cl"], r["dp"], pct(r["dp_error"]), r["cd_drift"])
+            if "p_front" in r:
+                got += "; probes front / back %.0f / %.0f Pa" % (r["p_front"], r["p_back"])
         else:            # periodic (2D-2)
             got = "c_D,max %.3f (%s), c_L,max %.3f, St %.3f (%s) from c_L's spectrum (± %.3f), %.3f from its %d zero " \
                 "crossings" % (r["cd_max"], pct(r["cd_max_error"]), r["cl_max"], r["st_spectrum"], pct(r["st_spectrum_error"]),

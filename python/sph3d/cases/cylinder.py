@@ -93,6 +93,8 @@ def run_cylinder(workdir, nprocs=2, **variables):
             out[name] = float(y[w].mean())
             out[name + "_drift"] = float(y[w].mean() - y[prev].mean())
             out[name + "_std"] = float(y[w].std())
+        # each probe's mean above the outlet's (background) pressure, Pa at the deck's rho0
+        out["p_front"], out["p_back"] = float(pf[w].mean() - info["pback"]), float(pb[w].mean() - info["pback"])
         ref = REFERENCE["re20"]
         out["cd_error"] = out["cd"] / ref["cd"][2] - 1
         out["dp_error"] = out["dp"] / ref["dp"][2] - 1
