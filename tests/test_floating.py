@@ -24,8 +24,13 @@ Asserted at dr = 2.5 cm (21,440 particles, 2 ranks):
   heights, 0.9 degrees; the single box in its symmetric tank stays under 0.01 dr): physical, with no
   reference here, so no bound on the tilt; the draft is read at the body's centre, which the pitch
   does not move;
-- fix rigid on fluid particles is an error naming the fix and the group; fix rigid/small (which needs
-  molecule IDs, absent from atom_style sph3d) is an error naming fix rigid instead."""
+- the two boxes as one fix rigid/small molecule (molecule IDs from fix property/atom mol,
+  examples/floating/rigid_small.lmp), with fix sph3d/dt, follow fix rigid's heave to rounding: 1e-9 m
+  over 0.3 s at dr = 5 cm (the two fixes integrate the same scheme on the same forces, summed in
+  another order: a relative 1e-16 a step over some 300 steps of a 0.3-m height is about 1e-14 m, so
+  1e-9 m leaves a margin of 10^5, while a wrong mass, centre or weight moves a box by millimetres);
+- fix rigid on fluid particles is an error naming the fix and the group; fix rigid/small without
+  molecule IDs is an error saying how to add them."""
 
 from pathlib import Path
 
@@ -101,20 +106,31 @@ def test_fix_rigid_on_fluid_is_an_error(tmp_path):
     assert "fluid particles: a floating body is made of wall and fictitious particles only" in p.stdout
 
 
-def test_fix_rigid_small_is_an_error(tmp_path):
-    # LAMMPS's rigid/small reads its body file through molecule IDs (it crashed here without them) and
-    # would otherwise weigh the box by its particles' SPH masses: refused, naming fix rigid instead
+def test_two_bodies_as_rigid_small_follow_fix_rigid(tmp_path):
+    kw = dict(nprocs=2, fit_from=0.05, dr=0.05, tend=0.3, bodies=2, Lx=1.0, Ly=0.6, adaptive=1)
+    a = floating.run_floating(tmp_path / "rigid", **kw)
+    b = floating.run_floating(tmp_path / "small", rigid="small", **kw)
+    log = Path(b["log"]).read_text()
+    assert "fix float body rigid/small molecule" in log and "Gravity may not be correctly applied" not in log
+    for ra, rb in ((a, b), (a["second_body"], b["second_body"])):
+        za, zb = np.array(ra["series"]["zc"]), np.array(rb["series"]["zc"])
+        assert len(za) == len(zb) > 50
+        assert za.max() - za.min() > 0.1 * DR    # it moved (released off its equilibrium): the check can fail
+        assert np.abs(za - zb).max() < 1e-9
+        assert np.abs(np.array(ra["series"]["draft"]) - np.array(rb["series"]["draft"])).max() < 1e-9
+
+
+def test_fix_rigid_small_without_molecule_ids_is_an_error(tmp_path):
+    # LAMMPS's rigid/small reads its body file through molecule IDs (it crashed here without them)
     text = (EXAMPLES / "floating" / "in.floating").read_text()
-    line = "fix float body rigid ${rstyle} infile ${out}.rigid gravity grav"
+    line = 'else "fix float body rigid ${rstyle} infile ${out}.rigid gravity grav"'
     assert line in text
-    text = text.replace(line, "variable bid atom gmask(body)\nfix float body rigid/small custom v_bid infile "
-                        "${out}.rigid gravity grav")
-    text = text.replace("f_float[1][3]", "0.0").replace("f_float[1][6]", "0.0").replace(
-        "f_float[1][1]", "0.0").replace("f_float[1][2]", "0.0")
+    text = text.replace(line, 'else "variable bid atom gmask(body)" "fix float body rigid/small custom v_bid infile '
+                        '${out}.rigid gravity grav"')
     p = run_lmp(text, tmp_path, vars_={"dr": 0.05, "tend": 0.01, "edir": EXAMPLES}, check=False)
     assert p.returncode != 0
-    assert "fix sph3d/euler: fix float (rigid/small) needs molecule IDs, which atom_style sph3d has not" in p.stdout, \
-        p.stdout[-2000:]
+    assert ("fix sph3d/euler: fix float (rigid/small) needs molecule IDs, which atom_style sph3d does not carry: "
+            "add them with fix property/atom mol ghost yes") in p.stdout, p.stdout[-2000:]
 
 
 # wallrho extrapolate on the serial/parallel check's collapsing column (test_faults' scene): summation

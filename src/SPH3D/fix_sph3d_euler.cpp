@@ -88,13 +88,12 @@ void FixSPH3DEuler::init()
   for (int m = 0; m < modify->nfix; m++) {
     Fix *f = modify->fix[m];
     if (strncmp(f->style, "rigid", 5) != 0) continue;
-    // fix rigid/small reads a body file through molecule IDs (LAMMPS crashes where there are none)
-    // and without one weighs a body by its particles' SPH masses (rho0 dr^3 each): no floating body
+    // fix rigid/small finds its bodies (and its infile's lines) through molecule IDs, which atom_style
+    // sph3d does not carry itself (LAMMPS crashed reading the infile without them)
     if (strncmp(f->style, "rigid/small", 11) == 0 && !atom->molecule_flag)
-      error->all(FLERR, "{}: fix {} ({}) needs molecule IDs, which atom_style sph3d has not: it reads its bodies' "
-                 "masses (infile) through them and would otherwise weigh a body by its particles' SPH masses; use "
-                 "fix rigid with infile (single, or group N for several bodies; docs/moving_walls.md)", me, f->id,
-                 f->style);
+      error->all(FLERR, "{}: fix {} ({}) needs molecule IDs, which atom_style sph3d does not carry: add them with "
+                 "fix property/atom mol ghost yes and give each body's particles its ID with set group G mol N "
+                 "(examples/floating/rigid_small.lmp), or use fix rigid (docs/moving_walls.md)", me, f->id, f->style);
     const bigint nfluid = pair->count_fluid(f->groupbit);
     if (nfluid > 0)
       error->all(FLERR, "{}: fix {} ({}) group {} holds {} fluid particles: a floating body is made "
