@@ -25,6 +25,7 @@
 #include "force.h"
 #include "group.h"
 #include "pair_sph3d.h"
+#include "sph3d_restart.h"
 #include "update.h"
 
 #include <cstring>
@@ -153,26 +154,18 @@ double FixSPH3DFlowrate::compute_vector(int n)
 
 /* ---------------------------------------------------------------------- */
 
-// restart data: a tag and the format's version first (a file of another format is an error)
+// restart data: a tag and the format's version first (sph3d_restart.h)
 static const double FLOWRATE_TAG = 53504833.0, FLOWRATE_VERSION = 2.0;
 
 void FixSPH3DFlowrate::write_restart(FILE *fp)
 {
-  double list[8] = {FLOWRATE_TAG, FLOWRATE_VERSION, fbody, ubar, ubar_prev, dt_prev, drag, (double) started};
-  if (comm->me == 0) {
-    int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(list), 1, fp);
-  }
+  SPH3D::write_fix_restart(fp, comm->me, FLOWRATE_TAG, FLOWRATE_VERSION,
+                           {fbody, ubar, ubar_prev, dt_prev, drag, (double) started});
 }
 
 void FixSPH3DFlowrate::restart(char *buf)
 {
-  const double *list = (const double *) buf;
-  if (list[0] != FLOWRATE_TAG || list[1] != FLOWRATE_VERSION)
-    error->all(FLERR, "fix sph3d/flowrate: this restart file's state of fix {} is not of format {} (written by an "
-               "SPH3D before 2026-12-22, or another one): rerun from a data file", id, (int) FLOWRATE_VERSION);
-  list += 2;
+  const double *list = SPH3D::read_fix_restart(buf, FLOWRATE_TAG, FLOWRATE_VERSION, this, error);
   fbody = list[0];
   ubar = list[1];
   ubar_prev = list[2];

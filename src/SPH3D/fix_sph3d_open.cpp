@@ -39,6 +39,7 @@
 #include "input.h"
 #include "modify.h"
 #include "pair_sph3d.h"
+#include "sph3d_restart.h"
 #include "sph3d_kernel.h"
 #include "update.h"
 #include "utils.h"
@@ -379,32 +380,25 @@ void FixSPH3DOpen::write_restart(FILE *fp)
 {
   double mine[4] = {through[0], through[1], made, removed}, all[4];
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me != 0) return;
-  std::vector<double> list = {OPEN_TAG, OPEN_VERSION, all[0], all[1], all[2], all[3], rho_buffer,
-                              (double) cols.size()};
+  std::vector<double> list = {all[0], all[1], all[2], all[3], rho_buffer, (double) cols.size()};
   for (const Column &c : cols) list.insert(list.end(), {c.t1, c.t2, c.e, c.e0, (double) c.type});
-  const int n = (int) (list.size() * sizeof(double));
-  fwrite(&n, sizeof(int), 1, fp);
-  fwrite(list.data(), sizeof(double), list.size(), fp);
+  SPH3D::write_fix_restart(fp, comm->me, OPEN_TAG, OPEN_VERSION, list);
 }
 
 void FixSPH3DOpen::restart(char *buf)
 {
-  const double *list = (const double *) buf;
-  if (list[0] != OPEN_TAG || list[1] != OPEN_VERSION)
-    error->all(FLERR, "fix sph3d/open: this restart file's state of fix {} is not of format {}: rerun from a "
-               "data file", id, (int) OPEN_VERSION);
+  const double *list = SPH3D::read_fix_restart(buf, OPEN_TAG, OPEN_VERSION, this, error);
   if (comm->me == 0) {    // the counts are sums over the ranks: rank 0 carries them on
-    through[0] = list[2];
-    through[1] = list[3];
-    made = list[4];
-    removed = list[5];
+    through[0] = list[0];
+    through[1] = list[1];
+    made = list[2];
+    removed = list[3];
   }
-  rho_buffer = list[6];
-  const int n = (int) list[7];
+  rho_buffer = list[4];
+  const int n = (int) list[5];
   cols.clear();
   for (int k = 0; k < n; k++) {
-    const double *c = list + 8 + 5 * k;
+    const double *c = list + 6 + 5 * k;
     cols.push_back(Column{c[0], c[1], c[2], c[3], (int) c[4]});
   }
   index_columns();

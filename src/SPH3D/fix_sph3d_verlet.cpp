@@ -28,6 +28,7 @@
 #include "error.h"
 #include "memory.h"
 #include "pair_sph3d.h"
+#include "sph3d_restart.h"
 #include "update.h"
 
 #include <cmath>
@@ -246,18 +247,11 @@ static const double VERLET_TAG = 53504833.0, VERLET_VERSION = 1.0;
 
 void FixSPH3DVerlet::write_restart(FILE *fp)
 {
-  if (comm->me != 0) return;
-  const double list[3] = {VERLET_TAG, VERLET_VERSION, (double) saved_step};
-  const int n = sizeof(list);
-  fwrite(&n, sizeof(int), 1, fp);
-  fwrite(list, sizeof(list), 1, fp);
+  SPH3D::write_fix_restart(fp, comm->me, VERLET_TAG, VERLET_VERSION, {(double) saved_step});
 }
 
 void FixSPH3DVerlet::restart(char *buf)
 {
-  const double *list = (const double *) buf;
-  if (list[0] != VERLET_TAG || list[1] != VERLET_VERSION)
-    error->all(FLERR, "fix sph3d/verlet: this restart file's state of fix {} is not of format {}: rerun from a "
-               "data file", id, (int) VERLET_VERSION);
-  saved_step = (bigint) list[2];
+  const double *list = SPH3D::read_fix_restart(buf, VERLET_TAG, VERLET_VERSION, this, error);
+  saved_step = (bigint) list[0];
 }
