@@ -28,6 +28,7 @@
    Each rank sums its own particles; one MPI_Allreduce per evaluation. */
 
 #include "compute_sph3d_probe.h"
+#include "sph3d_args.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -86,17 +87,12 @@ ComputeSPH3DProbe::ComputeSPH3DProbe(LAMMPS *lmp, int narg, char **arg) :
       iarg += 5;
     } else if (key == "mode") {
       if (iarg + 2 > narg) error->all(FLERR, "compute sph3d/probe: 'mode' needs integral or top");
-      const std::string m = arg[iarg + 1];
-      if (m == "integral") mode = INTEGRAL;
-      else if (m == "top") mode = TOP;
-      else error->all(FLERR, "compute sph3d/probe: mode must be integral or top, got '{}'", m);
+      mode = SPH3D::word_choice(error, "compute sph3d/probe", key, arg[iarg + 1], {"integral", "top"}) == 0
+          ? INTEGRAL : TOP;
       iarg += 2;
     } else if (key == "extrapolate") {
       if (iarg + 2 > narg) error->all(FLERR, "compute sph3d/probe: 'extrapolate' needs hydrostatic or dynamic");
-      const std::string m = arg[iarg + 1];
-      if (m == "hydrostatic") dynamic = 0;
-      else if (m == "dynamic") dynamic = 1;
-      else error->all(FLERR, "compute sph3d/probe: extrapolate must be hydrostatic or dynamic, got '{}'", m);
+      dynamic = SPH3D::word_choice(error, "compute sph3d/probe", key, arg[iarg + 1], {"hydrostatic", "dynamic"});
       iarg += 2;
     } else if (key == "zrange") {
       if (iarg + 3 > narg) error->all(FLERR, "compute sph3d/probe: 'zrange' needs zlo zhi");

@@ -17,6 +17,7 @@
    controller's memory are written to restart files. */
 
 #include "fix_sph3d_flowrate.h"
+#include "sph3d_args.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -41,11 +42,7 @@ FixSPH3DFlowrate::FixSPH3DFlowrate(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 5)
     error->all(FLERR, "fix sph3d/flowrate: expected fix ID group sph3d/flowrate x|y|z U0 [keyword value ...]");
-  const std::string d = arg[3];
-  if (d == "x") dir = 0;
-  else if (d == "y") dir = 1;
-  else if (d == "z") dir = 2;
-  else error->all(FLERR, "fix sph3d/flowrate: direction must be x, y or z, got '{}'", d);
+  dir = SPH3D::word_choice(error, "fix sph3d/flowrate", "direction", arg[3], {"x", "y", "z"});
   target = utils::numeric(FLERR, arg[4], false, lmp);
   if (!(target > 0.0))
     error->all(FLERR, "fix sph3d/flowrate: target bulk velocity U0 must be > 0, got {} "

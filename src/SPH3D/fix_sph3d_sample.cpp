@@ -12,6 +12,7 @@
    fix print and fix ave/time can test it too. */
 
 #include "fix_sph3d_sample.h"
+#include "sph3d_args.h"
 
 #include "comm.h"
 #include "compute.h"
@@ -49,10 +50,7 @@ FixSPH3DSample::FixSPH3DSample(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "thermo") {
       if (iarg + 2 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'thermo' needs yes or no");
-      const std::string v = arg[iarg + 1];
-      if (v == "yes") thermo_flag = 1;
-      else if (v == "no") thermo_flag = 0;
-      else error->all(FLERR, "fix sph3d/sample: thermo must be yes or no, got '{}'", v);
+      thermo_flag = 1 - SPH3D::word_choice(error, "fix sph3d/sample", key, arg[iarg + 1], {"yes", "no"});
       iarg += 2;
     } else if (key == "file") {
       if (iarg + 3 > narg) error->all(FLERR, "fix sph3d/sample: keyword 'file' needs a name and values");

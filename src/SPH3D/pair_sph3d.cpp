@@ -4,6 +4,7 @@
    the step order is in pair_sph3d.h and docs/design.md. */
 
 #include "pair_sph3d.h"
+#include "sph3d_args.h"
 #include "sph3d_boundary.h"
 #include "sph3d_simd.h"
 
@@ -109,12 +110,7 @@ void PairSPH3D::settings(int narg, char **arg)
 
   // a keyword whose value is one of two or three words
   auto choice = [&](const std::string &key, const char *value, const std::vector<std::string> &words) {
-    for (size_t k = 0; k < words.size(); k++)
-      if (words[k] == value) return (int) k;
-    std::string list = words[0];
-    for (size_t k = 1; k < words.size(); k++) list += (k + 1 == words.size() ? " or " : ", ") + words[k];
-    error->all(FLERR, "pair_style sph3d: {} must be {}, got '{}'", key, list, value);
-    return 0;
+    return SPH3D::word_choice(error, "pair_style sph3d", key, value, words);
   };
   for (int iarg = 1; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
