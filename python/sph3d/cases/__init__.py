@@ -23,15 +23,25 @@ def zero_crossing_period(t, y):
 
 
 def run_size(case, sizes, runner, size, workdir, nprocs, extra=None):
-    """The runs of one size of a case, each in workdir/CASE_SIZE_NAME (with the deck variables extra
-    over each run's own): a JSON-ready dict with this machine's provenance."""
+    """The runs of one size of a case (sizes: {size: {run name: deck variables}}), each in
+    workdir/CASE_SIZE_NAME (with the deck variables extra over each run's own): a JSON-ready dict
+    with this machine's provenance."""
     from .. import provenance
     if size not in sizes:
         raise SystemExit("validate %s: size %r is not one of %s" % (case, size, ", ".join(sizes)))
     out = {"case": case, "size": size, "ranks": nprocs, "machine": provenance.machine(), "runs": {}}
     if extra:
         out["extra"] = dict(extra)
-    for name, v in sizes[size]["runs"].items():
+    for name, v in sizes[size].items():
         out["runs"][name] = runner(Path(workdir) / ("%s_%s_%s" % (case, size, name)), nprocs=nprocs,
                                    **dict(v, **(extra or {})))
     return out
+
+
+def sized(case, sizes, runner):
+    """validate(size, workdir, nprocs=2, extra=None) of a case whose sizes are runs of one runner."""
+    def validate(size, workdir, nprocs=2, extra=None):
+        return run_size(case, sizes, runner, size, workdir, nprocs, extra)
+    validate.__name__ = "validate_" + case
+    validate.__doc__ = "The runs of a size of the %s case (%s), by %s." % (case, ", ".join(sizes), runner.__name__)
+    return validate

@@ -29,21 +29,13 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import key_values, run_size, zero_crossing_period
+from . import key_values, sized, zero_crossing_period
 
 DECK = EXAMPLES / "cylinder" / "in.cylinder"
 
 REFERENCE = {
     "re20": {"cd": (5.57, 5.59, 5.5795), "cl": (0.0104, 0.0110, 0.0106), "dp": (0.1172, 0.1176, 0.1175)},
     "re100": {"cd_max": (3.22, 3.24), "cl_max": (0.99, 1.01), "st": (0.295, 0.305)},
-}
-
-CYLINDER_SIZES = {
-    "quick": {"runs": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 1.0}}},
-    "default": {"runs": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 6},
-                         "re100_D10": {"Dn": 10, "umax": 1.5, "tend": 8}}},
-    # D/dr = 20: about 40 min here
-    "fine": {"runs": {"re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6}}},
 }
 
 
@@ -116,8 +108,15 @@ def run_cylinder(workdir, nprocs=2, **variables):
     return out
 
 
-def validate_cylinder(size, workdir, nprocs=2, extra=None):
-    return run_size("cylinder", CYLINDER_SIZES, run_cylinder, size, workdir, nprocs, extra)
+# the runs of each size (python3 -m sph3d validate cylinder --size SIZE)
+CYLINDER_SIZES = {
+    "quick": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 1.0}},
+    "default": {"re20_D10": {"Dn": 10, "umax": 0.3, "tend": 6},
+                "re100_D10": {"Dn": 10, "umax": 1.5, "tend": 8}},
+    # D/dr = 20: about 40 min here
+    "fine": {"re20_D20": {"Dn": 20, "umax": 0.3, "tend": 6}},
+}
+validate_cylinder = sized("cylinder", CYLINDER_SIZES, run_cylinder)
 
 
 def plot_cylinder(res, path):

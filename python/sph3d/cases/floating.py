@@ -17,17 +17,9 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import G, key_values, run_size
+from . import G, key_values, sized
 
 DECK = EXAMPLES / "floating" / "in.floating"
-
-FLOATING_SIZES = {
-    "quick": {"runs": {"dr0.025": {"dr": 0.025, "tend": 4.0}}},
-    "default": {"runs": {"dr0.025": {"dr": 0.025, "tend": 6.0},
-                         "dr0.025_continuity": {"dr": 0.025, "tend": 6.0, "wallrho": "continuity"},
-                         "dr0.01875": {"dr": 0.01875, "tend": 6.0},
-                         "dense_dr0.025": {"dr": 0.025, "tend": 2.0, "rhob": 1500.0}}},
-}
 
 
 def heave_fit(t, y):
@@ -58,7 +50,6 @@ def heave_fit(t, y):
     res, w, lam, coef = best
     return {"eq": float(coef[0]), "amplitude": float(np.hypot(coef[1], coef[2])), "decay_per_s": float(lam),
             "period_s": float(2 * np.pi / w), "rms_residual": res}
-
 
 
 def run_floating(workdir, nprocs=2, fit_from=0.5, **variables):
@@ -109,8 +100,15 @@ def _rest(t, zc, draft, vz, fit_from, rhob, deq, bLz, period_hydrostatic):
             "rest_speed_max": float(np.abs(vz[last]).max())}
 
 
-def validate_floating(size, workdir, nprocs=2, extra=None):
-    return run_size("floating", FLOATING_SIZES, run_floating, size, workdir, nprocs, extra)
+# the runs of each size (python3 -m sph3d validate floating --size SIZE)
+FLOATING_SIZES = {
+    "quick": {"dr0.025": {"dr": 0.025, "tend": 4.0}},
+    "default": {"dr0.025": {"dr": 0.025, "tend": 6.0},
+                "dr0.025_continuity": {"dr": 0.025, "tend": 6.0, "wallrho": "continuity"},
+                "dr0.01875": {"dr": 0.01875, "tend": 6.0},
+                "dense_dr0.025": {"dr": 0.025, "tend": 2.0, "rhob": 1500.0}},
+}
+validate_floating = sized("floating", FLOATING_SIZES, run_floating)
 
 
 def plot_floating(res, path):

@@ -28,18 +28,9 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import G, key_values, run_size, zero_crossing_period
+from . import G, key_values, sized, zero_crossing_period
 
 DECK = EXAMPLES / "sloshing" / "in.sloshing"
-
-SLOSHING_SIZES = {
-    "quick": {"runs": {"small_dr0.02": {"dr": 0.02, "xp": 0.075}}},
-    "default": {"runs": {"small_dr0.02": {"dr": 0.02, "xp": 0.075},
-                         "small_dr0.02_continuity": {"dr": 0.02, "xp": 0.075, "wallrho": "continuity"},
-                         "small_dr0.0133": {"dr": 0.013333333333, "xp": 0.075},
-                         "small_dr0.01": {"dr": 0.01, "xp": 0.075},
-                         "large_dr0.0133": {"dr": 0.013333333333, "xp": 0.075, "A": 0.02, "nfree": 1, "wallh": 0.8}}},
-}
 
 
 def linear_elevation(t, xp, L, d, A, w, t_stop, modes=201):
@@ -63,7 +54,6 @@ def linear_elevation(t, xp, L, d, A, w, t_stop, modes=201):
         en = np.where(t < t_stop, forced(t), e0 * np.cos(wn * (t - t_stop)) + v0 / wn * np.sin(wn * (t - t_stop)))
         eta += en * np.cos(k * xi)
     return eta
-
 
 
 def run_sloshing(workdir, nprocs=2, **variables):
@@ -103,8 +93,16 @@ def run_sloshing(workdir, nprocs=2, **variables):
     return out
 
 
-def validate_sloshing(size, workdir, nprocs=2, extra=None):
-    return run_size("sloshing", SLOSHING_SIZES, run_sloshing, size, workdir, nprocs, extra)
+# the runs of each size (python3 -m sph3d validate sloshing --size SIZE)
+SLOSHING_SIZES = {
+    "quick": {"small_dr0.02": {"dr": 0.02, "xp": 0.075}},
+    "default": {"small_dr0.02": {"dr": 0.02, "xp": 0.075},
+                "small_dr0.02_continuity": {"dr": 0.02, "xp": 0.075, "wallrho": "continuity"},
+                "small_dr0.0133": {"dr": 0.013333333333, "xp": 0.075},
+                "small_dr0.01": {"dr": 0.01, "xp": 0.075},
+                "large_dr0.0133": {"dr": 0.013333333333, "xp": 0.075, "A": 0.02, "nfree": 1, "wallh": 0.8}},
+}
+validate_sloshing = sized("sloshing", SLOSHING_SIZES, run_sloshing)
 
 
 def plot_sloshing(res, path):

@@ -19,16 +19,10 @@ import numpy as np
 
 from .. import plots
 from ..run import EXAMPLES, run_deck
-from . import G, key_values, run_size
+from . import G, key_values, sized
 
 DECK = EXAMPLES / "wavemaker" / "in.wavemaker"
 
-WAVEMAKER_SIZES = {
-    "quick": {"runs": {"T1.0_dr0.025": {"dr": 0.025, "period": 1.0}}},
-    "default": {"runs": {"T0.8": {"period": 0.8}, "T1.0": {"period": 1.0}, "T1.4": {"period": 1.4},
-                         "T1.0_dr0.025": {"dr": 0.025, "period": 1.0},
-                         "T1.0_dr0.0167": {"dr": 0.016666666667, "period": 1.0}}},
-}
 DEFAULTS = {"dr": 0.0125, "tramp": None, "Lx": 5.0, "tend": 8.0}
 
 
@@ -56,7 +50,6 @@ def first_harmonic(t, y, omega):
     A = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
     c, *_ = np.linalg.lstsq(A, y, rcond=None)
     return float(np.hypot(c[1], c[2]))
-
 
 
 def run_wavemaker(workdir, nprocs=2, **variables):
@@ -94,8 +87,14 @@ def run_wavemaker(workdir, nprocs=2, **variables):
     return out
 
 
-def validate_wavemaker(size, workdir, nprocs=2, extra=None):
-    return run_size("wavemaker", WAVEMAKER_SIZES, run_wavemaker, size, workdir, nprocs, extra)
+# the runs of each size (python3 -m sph3d validate wavemaker --size SIZE)
+WAVEMAKER_SIZES = {
+    "quick": {"T1.0_dr0.025": {"dr": 0.025, "period": 1.0}},
+    "default": {"T0.8": {"period": 0.8}, "T1.0": {"period": 1.0}, "T1.4": {"period": 1.4},
+                "T1.0_dr0.025": {"dr": 0.025, "period": 1.0},
+                "T1.0_dr0.0167": {"dr": 0.016666666667, "period": 1.0}},
+}
+validate_wavemaker = sized("wavemaker", WAVEMAKER_SIZES, run_wavemaker)
 
 
 def plot_wavemaker(res, path):
