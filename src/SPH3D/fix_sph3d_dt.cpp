@@ -50,12 +50,9 @@ FixSPH3DDt::FixSPH3DDt(LAMMPS *lmp, int narg, char **arg) :
   if (dtmin > 0.0 && dtmax > 0.0 && dtmin > dtmax)
     error->all(FLERR, "fix sph3d/dt: min {} is larger than max {}", dtmin, dtmax);
 
-  scalar_flag = 1;
-  vector_flag = 1;
+  scalar_flag = vector_flag = global_freq = 1;    // a global scalar and 5-vector, every step
   size_vector = 5;
-  global_freq = 1;
-  extscalar = 0;
-  extvector = 0;
+  extscalar = extvector = 0;
   nevery = 1;
 }
 

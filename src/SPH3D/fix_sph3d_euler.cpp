@@ -50,9 +50,8 @@ FixSPH3DEuler::FixSPH3DEuler(LAMMPS *lmp, int narg, char **arg) :
   // integration; init() warns itself when another integrator moves the group's fluid particles
   time_integrate = 0;
   // output: the largest and the smallest rho/rho0 - 1 any fluid particle of the group has had
-  vector_flag = 1;
+  vector_flag = global_freq = 1;    // a global 2-vector, every step
   size_vector = 2;
-  global_freq = 1;
   extvector = 0;
 }
 

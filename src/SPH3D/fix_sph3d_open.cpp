@@ -132,9 +132,8 @@ FixSPH3DOpen::FixSPH3DOpen(LAMMPS *lmp, int narg, char **arg) :
   force_reneighbor = 1;
   next_reneighbor = -1;
   restart_global = 1;
-  vector_flag = 1;
+  vector_flag = global_freq = 1;    // a global 6-vector, every step
   size_vector = 6;
-  global_freq = 1;
   extvector = 0;
 }
 
