@@ -12,7 +12,9 @@ f and rho the same to the last bit.
   the wave maker (fix move), the column collapse, the channel (fix
   sph3d/flowrate; Morris's viscosity, artificial viscosity with wallpull no, and
   transport P_b among the pair keywords), the serial/parallel check with
-  summation ordered on 1 and 2 ranks;
+  summation ordered on 1 and 2 ranks, a stirred periodic box of water
+  (bench/in.stirred, fast and ordered summation), the open channel and the
+  cylinder (fix sph3d/open);
 - the screen's thermo table and the deck's own output files (probe readings,
   samples, dumps) too, compared as text.
 
@@ -36,7 +38,7 @@ from bench_common import ROOT, write
 from sph3d import dump
 from sph3d.run import lmp_env, run_deck
 
-# name: (deck, -var pairs); every deck at a coarse dr and a short tend
+# name: (deck under examples/, or a path, -var pairs); every deck at a coarse dr and a short tend
 CASES = {
     "tank": ("tank/in.tank", {"dr": 0.04, "tend": 0.3}),
     "dambreak": ("dambreak/in.dambreak", {"dr": 0.08, "tend": 0.6}),
@@ -51,6 +53,12 @@ CASES = {
     "channel morris": ("poiseuille/in.poiseuille", {"N": 8, "tend": 3.0, "visc": "morris"}),
     "channel avisc wallpull": ("poiseuille/in.poiseuille", {"N": 8, "tend": 3.0, "extra": "avisc 0.05 wallpull no"}),
     "parallel ordered": ("parallel_check/in.parallel", {"dr": 0.04, "summation": "ordered", "tend": 0.1}),
+    # bench/in.stirred (this checkout's, for both builds): a periodic box of water, no walls, stirred
+    "stirred": (ROOT / "bench" / "in.stirred", {"steps": 100}),
+    "stirred ordered": (ROOT / "bench" / "in.stirred", {"steps": 100, "summation": "ordered"}),
+    # inlets and outlets (fix sph3d/open): the channel and the cylinder, coarse
+    "open channel": ("open_channel/in.open_channel", {"N": 6, "tend": 0.3}),
+    "cylinder": ("cylinder/in.cylinder", {"Dn": 8, "tend": 0.3}),
 }
 # the transport term: fix sph3d/euler only
 EULER_ONLY = {"channel transport": ("poiseuille/in.poiseuille", {"N": 8, "tend": 3.0, "extra": "transport 1000"})}

@@ -58,7 +58,7 @@ static const double OPEN_TAG = 53504834.0, OPEN_VERSION = 1.0;
 FixSPH3DOpen::FixSPH3DOpen(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), uconst(0.0), uvar(nullptr), ivar(-1), atomvar(0), profile(0), plo{0.0, 0.0}, phi{0.0, 0.0},
     extrapolate(0), pset(0.0), pair(nullptr), integ(nullptr), igbit(0), joinbits(0), rho_buffer(0.0), reach(0.0),
-    cols_ready(0), through{0.0, 0.0}, made(0.0), removed(0.0)
+    cols_ready(0), resumed(0), through{0.0, 0.0}, made(0.0), removed(0.0)
 {
   const char *usage = "fix ID group sph3d/open inlet|outlet x|y|z lo|hi plane depth dr [keyword value ...]";
   if (narg < 9) error->all(FLERR, "fix sph3d/open: too few arguments: {}", usage);
@@ -242,11 +242,20 @@ void FixSPH3DOpen::measure_density(int check)
 
 /* ---------------------------------------------------------------------- */
 
+// a run after a run (or a restart): the particles due to go at the next list build (past an outlet's
+// end, or back out through an inlet) go now, before the setup's check of the buffer. Nothing is made:
+// the columns due are refilled at the list build the last step asked for, as in one longer run.
+void FixSPH3DOpen::setup_pre_exchange()
+{
+  if (resumed) recount(delete_gone(), 0);
+}
+
 void FixSPH3DOpen::setup(int /*vflag*/)
 {
   check_buffer();
   if (inlet && !cols_ready) build_columns();
   measure_density(1);
+  resumed = 1;
 }
 
 // the inlet's speed now: the number, or the variable at this step (never negative)
@@ -402,4 +411,5 @@ void FixSPH3DOpen::restart(char *buf)
   }
   index_columns();
   cols_ready = inlet;
+  resumed = 1;
 }

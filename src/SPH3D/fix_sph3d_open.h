@@ -22,6 +22,7 @@ class FixSPH3DOpen : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void setup_pre_exchange() override;
   void initial_integrate(int) override;
   void pre_exchange() override;
   void end_of_step() override;
@@ -58,6 +59,7 @@ class FixSPH3DOpen : public Fix {
   std::vector<Column> cols;   // inlet only; the same on every rank
   std::map<std::pair<long long, long long>, int> colkey;    // a column's index by its transverse position
   int cols_ready;
+  int resumed;                // 1 after a run's setup or a restart: a later run goes on from its state
   double through[2];          // this rank's particles and mass that went through the plane (net)
   double made, removed;       // this rank's particles created, deleted
   double speed() const;                          // the inlet's speed now (the number, or the variable)
@@ -74,6 +76,8 @@ class FixSPH3DOpen : public Fix {
   void move_columns_atom();      // atom-style: each column's rear where its rear particle is
   void measure_density(int check);
   void check_buffer();
+  int delete_gone();                 // the particles past an outlet's end or back out of an inlet
+  void recount(int ndel, int owned);
 };
 
 }    // namespace LAMMPS_NS

@@ -102,11 +102,11 @@ void FixSPH3DOpen::move_columns_atom()
 /* ----------------------------------------------------------------------
    deletions (outlet: past the buffer's end; inlet: fluid gone back out) and
    the inlet's new particles, before LAMMPS exchanges and rebuilds the lists
+   (delete_gone: the deletions, on this rank)
 ------------------------------------------------------------------------- */
 
-void FixSPH3DOpen::pre_exchange()
+int FixSPH3DOpen::delete_gone()
 {
-  if (next_reneighbor != update->ntimestep) return;
   int ndel = 0;
   for (int i = atom->nlocal - 1; i >= 0; i--) {
     const double e = outward(atom->x[i]);
@@ -122,6 +122,13 @@ void FixSPH3DOpen::pre_exchange()
     atom->nlocal--;
     ndel++;
   }
+  return ndel;
+}
+
+void FixSPH3DOpen::pre_exchange()
+{
+  if (next_reneighbor != update->ntimestep) return;
+  const int ndel = delete_gone();
   int ncreate = 0, owned = 0;
   tagint maxtag = 0, maxtag_all = 0;
   for (int i = 0; i < atom->nlocal; i++) maxtag = std::max(maxtag, atom->tag[i]);
@@ -162,6 +169,12 @@ void FixSPH3DOpen::pre_exchange()
     }
   }
   if (comm->me == 0) made += ncreate;
+  recount(ndel, owned);
+}
+
+// the counts, LAMMPS's atom count and its map after ndel particles deleted and owned made on this rank
+void FixSPH3DOpen::recount(int ndel, int owned)
+{
   removed += ndel;
   int counts[2] = {ndel, owned}, all[2];
   MPI_Allreduce(counts, all, 2, MPI_INT, MPI_SUM, world);
