@@ -106,15 +106,17 @@ def _outputs(wd):
 
 
 def compare(a, b):
-    """(same, largest absolute difference of any column, same thermo, the output files that differ)
-    of two runs."""
+    """(same, largest absolute difference of any column, same thermo, the output files that differ,
+    {column: [largest difference, particles that differ]} of the columns that differ) of two runs."""
     (fa, ta, oa), (fb, tb, ob) = a, b
     files = sorted(n for n in set(oa) | set(ob) if oa.get(n) != ob.get(n))
     if fa["columns"] != fb["columns"] or fa["data"].shape != fb["data"].shape:
-        return False, float("inf"), ta == tb, files
+        return False, float("inf"), ta == tb, files, {}
     x, y = fa["data"], fb["data"]
     same = bool(np.array_equal(x, y))
-    return same, (0.0 if same else float(np.max(np.abs(x - y)))), ta == tb, files
+    return same, (0.0 if same else float(np.max(np.abs(x - y)))), ta == tb, files, {
+        c: [float(np.max(np.abs(x[:, k] - y[:, k]))), int(np.sum(x[:, k] != y[:, k]))]
+        for k, c in enumerate(fa["columns"]) if not np.array_equal(x[:, k], y[:, k])}
 
 
 def part_bits(cfg, work, out, libs=None, commits=None, only=None):
@@ -140,9 +142,10 @@ def part_bits(cfg, work, out, libs=None, commits=None, only=None):
             tag = "%s_%s_%d" % (name.replace(" ", "_"), integ, ranks)
             got = [_one(deck, dict(variables, integrator=integ), ranks, Path(work) / "bits" / lab / tag, lib, root)
                    for lab, lib, root in zip("AB", libs, roots)]
-            same, diff, thermo, files = compare(*got)
+            same, diff, thermo, files, columns = compare(*got)
             runs.append({"case": name, "integrator": integ, "ranks": ranks, "particles": got[0][0]["n"],
-                         "same_bits": same, "largest_difference": diff, "same_thermo": thermo,
+                         "same_bits": same, "largest_difference": diff, "columns_differing": columns,
+                         "same_thermo": thermo,
                          "outputs": sorted(got[0][2]), "outputs_differing": files})
             print("bits: %-24s %-6s %d rank(s): %s%s%s" % (
                 name, integ, ranks, "same" if same else "DIFFER %.3g" % diff, "" if thermo else ", thermo differs",

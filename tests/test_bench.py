@@ -134,5 +134,6 @@ def test_bits_sees_the_same_build_as_the_same_and_one_ulp_as_a_difference(tmp_pa
     fr = dump.frame(work / "full" / "bits" / "A" / "tank_euler_1" / "final.dump")
     other = dict(fr, data=fr["data"].copy())
     other["data"][5, 3] = np.nextafter(other["data"][5, 3], np.inf)    # one particle's z, one ulp
-    same, diff, same_thermo, files = bench_bits.compare((fr, ["1 2"], {"f": b"x"}), (other, ["1 2"], {"f": b"y"}))
+    same, diff, same_thermo, files, cols = bench_bits.compare((fr, ["1 2"], {"f": b"x"}), (other, ["1 2"], {"f": b"y"}))
     assert not same and 0.0 < diff < 1e-12 and same_thermo and files == ["f"]
+    assert list(cols) == [fr["columns"][3]] and cols[fr["columns"][3]][1] == 1    # that column, one particle

@@ -154,29 +154,32 @@ def test_a_restart_goes_on_as_the_run(tmp_path):
         assert np.abs(cw[name] - cr[name]).max() < 1e-9 * scale, name
 
 
-def test_runs_one_step_each_go_on_as_one_run(tmp_path):
-    """The deck's run as one-step runs against the run straight: a run's setup finds the particles that
-    passed the outlet's end since the last list build (due to go at the next) and deletes them before it
-    checks the buffer (it stopped with 'lie outside the buffer' at the first such setup). Asserted: the
-    same particles made and deleted (IDs, types, the counts through the planes), exact integers. The
-    state is not asserted: over these 60 one-step runs it drifts from the straight run's by up to 4e-6 m
-    (a restart once agrees to 1e-9, test_a_restart_goes_on_as_the_run), which is open
-    (docs/fix_sph3d_open.md)."""
-    straight, pw = channel(tmp_path / "w", tend=0.19)
+@pytest.mark.parametrize("integrator", ["euler", "verlet"])
+def test_runs_one_step_each_go_on_as_one_run(tmp_path, integrator):
+    """The deck's run as one-step runs against the run straight, with summation ordered: the same bits.
+    A run's setup finds the particles that passed the outlet's end since the last list build (due to go at
+    the next) and deletes them before it checks the buffer (it stopped with 'lie outside the buffer' at
+    the first such setup); and it recomputes the last step's forces from the state they were computed
+    from (the step's end changes the groups only; the new buffer particles' transverse velocity and the
+    far walls' density change at the next step's start: a setup's forces after the end's changes moved
+    the state by 4e-6 m in 60 one-step runs)."""
+    v = {"tend": 0.19, "summation": "ordered", "integrator": integrator}
+    straight, pw = channel(tmp_path / "w", **v)
     text = DECK.read_text()
     assert text.count("run            ${nrun}\n") == 1
     text = text.replace("run            ${nrun}\n", "variable r loop ${nrun}\nlabel again\nrun 1\nnext r\njump SELF again\n")
     wd = tmp_path / "split"
     wd.mkdir()
-    run = run_lmp(text, wd, vars_={"tend": 0.19})
+    run = run_lmp(text, wd, vars_=v)
     assert Path(run.log).read_text().count("Loop time") >= 50    # one run a step
     cols, rows = lammps_log.thermo(run.log)
     split = {c: rows[:, k] for k, c in enumerate(cols)}
     assert split["f_out[1]"][-1] > 0    # particles went out through the outlet, so the check could fail
-    assert straight["v_np"][-1] == split["v_np"][-1] and straight["f_out[1]"][-1] == split["f_out[1]"][-1]
+    for c in ("v_np", "f_in[1]", "f_out[1]", "f_in[3]", "f_out[4]"):
+        assert straight[c][-1] == split[c][-1], c
     cw, cs = dump.columns(dump.frame(pw, -1)), dump.columns(dump.frame(wd / "open_channel.dump", -1))
-    assert np.array_equal(cw["id"], cs["id"]) and np.array_equal(cw["type"], cs["type"])
-    assert straight["f_in[1]"][-1] == split["f_in[1]"][-1]
+    for name in ("id", "type", "x", "z", "vx", "vz", "c_rhoa"):
+        assert np.array_equal(cw[name], cs[name]), name
 
 
 # bad input: (a line of the deck or its scene, what it becomes, the message); each run stops at its setup

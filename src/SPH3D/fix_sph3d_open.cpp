@@ -293,10 +293,19 @@ void FixSPH3DOpen::initial_integrate(int /*vflag*/)
   const int *mask = atom->mask;
   const double u = (inlet && !atomvar) ? speed() : 0.0;
   if (inlet && atomvar) speeds_at_particles();
+  // end_of_step changes the groups only: what the step's particles carry changes here, before this step's
+  // forces, so that a run's setup recomputes the last step's forces from the state they came from (a run
+  // split in two is the run straight). A wall beyond the fluid's reach sees particles made and deleted:
+  // held at rho0 (no drift).
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!pair->is_fluid(atom->type[i]) && outward(x[i]) > reach) atom->rho[i] = pair->eos_of(atom->type[i]).rho0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     atom->rho[i] = rho_buffer;
     if (!inlet) {
+      // the normal component kept, the transverse ones dropped: moved on ballistically, a particle with
+      // a transverse velocity would cross a wall along the buffer (a wake's at Re = 100 did)
+      v[i][t1axis] = v[i][t2axis] = 0.0;
       for (int k = 0; k < 3; k++) x[i][k] += dt * v[i][k];
       continue;
     }
@@ -327,11 +336,7 @@ void FixSPH3DOpen::end_of_step()
   int due = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     const double e = outward(x[i]);
-    if (!pair->is_fluid(atom->type[i])) {
-      // a wall beyond the fluid's reach sees particles made and deleted: held at rho0 (no drift)
-      if (e > reach) atom->rho[i] = pair->eos_of(atom->type[i]).rho0;
-      continue;
-    }
+    if (!pair->is_fluid(atom->type[i])) continue;
     if (mask[i] & groupbit) {
       if (e <= 0.0) {    // into the fluid: an inlet's particle, or an outlet's coming back
         mask[i] = (mask[i] & ~groupbit) | igbit | joinbits;
@@ -346,10 +351,7 @@ void FixSPH3DOpen::end_of_step()
       if (inlet) {
         due = 1;    // back through the inlet: deleted at the next list build
       } else {
-        mask[i] = (mask[i] & ~(igbit | joinbits)) | groupbit;
-        // the normal component kept, the transverse ones dropped: moved on ballistically, a particle with
-        // a transverse velocity would cross a wall along the buffer (a wake's at Re = 100 did)
-        atom->v[i][t1axis] = atom->v[i][t2axis] = 0.0;
+        mask[i] = (mask[i] & ~(igbit | joinbits)) | groupbit;    // its transverse velocity goes next step
         through[0] += 1.0;
         through[1] += mass_of(i);
       }
