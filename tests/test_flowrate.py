@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, PREAMBLE, run_lmp
-from sph3d import lammps_log
+from sph3d import dump, lammps_log
 
 N = 12
 DECK = EXAMPLES / "poiseuille" / "in.poiseuille"
@@ -89,3 +89,29 @@ def test_flowrate_from_python(tmp_path):
     finally:
         os.chdir(cwd)
     assert abs(F - a[3]) <= 1e-7 * abs(a[3]) and abs(U - a[4]) <= 1e-7 * abs(a[4])
+
+
+def final_state(wd, np_, extra="", before_run=""):
+    text = DECK.read_text()
+    assert text.count("\nrun ") == 1
+    text = text.replace("\nrun ", "\n" + before_run + "run ")
+    text += ("compute zz_rho all property/atom rho\ndump zz all custom 1 zz.dump id x y z vx vy vz c_zz_rho\n"
+             "dump_modify zz sort id format float %.17g\nrun 0 post no\n")
+    p = run_lmp(text, wd, np_=np_, vars_=dict(N=8, tend=0.5, extra="summation ordered " + extra), check=not before_run)
+    return p if before_run else dump.columns(dump.frame(wd / "zz.dump", -1))
+
+
+@pytest.mark.parametrize("integrator", ["euler", "verlet"])
+def test_summation_ordered_is_bitwise_on_1_and_2_ranks(tmp_path, integrator):
+    """With summation ordered the fix sums the bulk velocity in fixed point (per type, 2^-30 U0 a unit), so
+    1 and 2 ranks give the same bits (their double sums differed by 1e-14 in 0.5 s)."""
+    a = final_state(tmp_path / "one", 1)
+    b = final_state(tmp_path / "two", 2)
+    for c in ("id", "x", "z", "vx", "vz", "c_zz_rho"):
+        assert np.array_equal(a[c], b[c]), c
+
+
+def test_ordered_sum_out_of_range_is_an_error(tmp_path):
+    p = final_state(tmp_path, 1, before_run="velocity fluid set 1.0e20 NULL NULL\n")
+    assert p.returncode != 0
+    assert "fix sph3d/flowrate: with summation ordered the bulk velocity is summed in fixed point, for at most 2^22" in p.stdout

@@ -29,7 +29,9 @@
 #include "sph3d_restart.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -97,6 +99,7 @@ double FixSPH3DFlowrate::bulk_velocity()
   const double *const *v = atom->v;
   const double *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
+  if (pair->params().ordered) return bulk_velocity_exact();
   double local[2] = {0.0, 0.0}, all[2];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->is_fluid(type[i])) continue;
@@ -105,6 +108,43 @@ double FixSPH3DFlowrate::bulk_velocity()
   }
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
   return all[0] / all[1];
+}
+
+// summation ordered: the velocities summed in fixed point per type (2^-30 of U0 a unit; the masses are
+// per type), then the types in their order: the same bits on any number of ranks and in any atom order.
+// No sum can overflow while every |u| <= 2^10 U0 (2^40 units) and the group has at most 2^22 fluid
+// particles (2^62 units in all); beyond either it is an error.
+double FixSPH3DFlowrate::bulk_velocity_exact()
+{
+  const int nt = atom->ntypes;
+  const double unit = std::ldexp(target, -30);
+  std::vector<long long> local(2 * (nt + 1), 0), all(2 * (nt + 1), 0);
+  int over = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !pair->is_fluid(atom->type[i])) continue;
+    const double q = atom->v[i][dir] / unit;
+    if (!(std::fabs(q) <= 0x1p40)) {
+      over = 1;
+      continue;
+    }
+    local[2 * atom->type[i]] += std::llround(q);
+    local[2 * atom->type[i] + 1]++;
+  }
+  MPI_Allreduce(local.data(), all.data(), 2 * (nt + 1), MPI_LONG_LONG, MPI_SUM, world);
+  int over_all = 0;
+  MPI_Allreduce(&over, &over_all, 1, MPI_INT, MPI_MAX, world);
+  long long n = 0;
+  for (int t = 1; t <= nt; t++) n += all[2 * t + 1];
+  if (over_all || n > (1LL << 22))
+    error->all(FLERR, "fix sph3d/flowrate: with summation ordered the bulk velocity is summed in fixed point, "
+               "for at most 2^22 fluid particles each within 2^10 U0 = {}: group {} has {} particles{}",
+               std::ldexp(target, 10), group->names[igroup], n, over_all ? " and a velocity beyond it" : "");
+  double mom = 0.0, m = 0.0;
+  for (int t = 1; t <= nt; t++) {
+    mom += atom->mass[t] * ((double) all[2 * t] * unit);
+    m += atom->mass[t] * (double) all[2 * t + 1];
+  }
+  return mom / m;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -29,6 +29,7 @@ class FixSPH3DFlowrate : public Fix {
   int started;
   class PairSPH3D *pair;
   double bulk_velocity();
+  double bulk_velocity_exact();    // summation ordered: in fixed point
 };
 
 }    // namespace LAMMPS_NS
