@@ -11,7 +11,7 @@ import numpy as np
 
 from bench_common import (DAMBREAK, H2_XY, H4_XY, H_CHANNEL, HERE, UB, finish, parse_loop, peer, plt,  # noqa: E402
                           run_lmp, write)
-from sph3d import analysis, lammps_log, reference  # noqa: E402
+from sph3d import analysis, dump, lammps_log, reference  # noqa: E402
 from sph3d.run import EXAMPLES  # noqa: E402
 from sph3d.cases.dambreak import arrival_time, marin_heights, rms_window  # noqa: E402
 
@@ -75,26 +75,12 @@ def peer_heights(path, dr):
     h = 1.2 * dr
     m = 1000.0 * dr ** 3
     ts, h2, h4 = [], [], []
-    with open(path) as f:
-        lines = f.read().splitlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            step = int(lines[k + 1])
-            n = int(lines[k + 3])
-            cols = lines[k + 8].split()[2:]
-            a = np.array([[float(x) for x in l.split()] for l in lines[k + 9:k + 9 + n]]).reshape(-1, len(cols))
-            ts.append(step)
-            if n:
-                pos = a[:, [cols.index("x"), cols.index("y"), cols.index("z")]]
-                vol = m / a[:, cols.index("c_rho")]
-            else:
-                pos, vol = np.zeros((0, 3)), np.zeros(0)
-            h2.append(analysis.free_surface_height(pos, vol, H2_XY[0], H2_XY[1], h, 0.0, 1.2))
-            h4.append(analysis.free_surface_height(pos, vol, H4_XY[0], H4_XY[1], h, 0.0, 1.2))
-            k += 9 + n
-        else:
-            k += 1
+    for fr in dump.frames(path, who="bench dambreak"):
+        c = dump.columns(fr)
+        pos, vol = np.column_stack([c["x"], c["y"], c["z"]]), m / c["c_rho"]
+        ts.append(fr["step"])
+        h2.append(analysis.free_surface_height(pos, vol, H2_XY[0], H2_XY[1], h, 0.0, 1.2))
+        h4.append(analysis.free_surface_height(pos, vol, H4_XY[0], H4_XY[1], h, 0.0, 1.2))
     return np.array(ts), np.array(h2), np.array(h4)
 
 
