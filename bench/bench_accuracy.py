@@ -13,7 +13,7 @@ from bench_common import (DAMBREAK, H2_XY, H4_XY, H_CHANNEL, HERE, UB, finish, p
                           run_lmp, write)
 from sph3d import analysis, dump, lammps_log, reference  # noqa: E402
 from sph3d.run import EXAMPLES  # noqa: E402
-from sph3d.cases.dambreak import arrival_time, marin_heights, rms_window  # noqa: E402
+from sph3d.cases.dambreak import arrival_time, best_lag, marin_heights, rms_window  # noqa: E402
 
 # ---------------------------------------------------------------------------
 # error against run time: the channel
@@ -85,9 +85,13 @@ def peer_heights(path, dr):
 
 
 def dambreak_scores(ts, h2, h4, tend):
+    """The mean H2/H4 RMS over 0-tend, H2's arrival and, where the run reaches 6 s, each gauge's return-wave
+    lag (the shift minimising the RMS over 2.5-6 s, as sph3d.cases.dambreak measures SPH3D's own runs)."""
     te, h2e, h4e = marin_heights()
     s = {"rms_H2": rms_window(ts, h2, te, h2e, 0.0, tend), "rms_H4": rms_window(ts, h4, te, h4e, 0.0, tend),
          "arrival_H2": arrival_time(ts, h2)}
+    for name, h, he in (("H2", h2, h2e), ("H4", h4, h4e)):
+        s["lag_" + name] = best_lag(np.asarray(ts), np.asarray(h), te, he, 2.5, 6.0)[0] if tend >= 6.0 else None
     s["rms"] = 0.5 * (s["rms_H2"] + s["rms_H4"]) if s["rms_H2"] is not None and s["rms_H4"] is not None else None
     return s
 
@@ -155,7 +159,7 @@ def part_dambreak(cfg, work, out):
             _, chk = analysis.read_ave_time(wd / "dambreak.checks")
             sc = dambreak_scores(hts[:, 0], hts[:, 2], hts[:, 4], tend)
             rows.append(dict(sc, dr=dr, loop_s=r["loop_s"], steps=r["steps"], particles=r["atoms"], ranks=nprocs,
-                             fluid_lost=int(chk[0, 1] - chk[:, 1].min())))
+                             fluid_lost=int(chk[0, 1] - chk[:, 1].min()), fluid_start=int(chk[0, 1])))
         series["SPH3D (fix sph3d/%s)" % integrator] = rows
     best, scan = peer_at_its_best(cfg, work, tend, nprocs)
     alpha, dtf = best["alpha"], best["dtf"]

@@ -164,6 +164,25 @@ def t_bench_error(rec):
                                                rec.name("bench_error_poiseuille"))
 
 
+def t_dambreak_peer_lag(rec):
+    """The return wave's lag of each code of the error-against-run-time benchmark, by δr (the same measure
+    as SPH3D's own records: the shift minimising the RMS over 2.5-6 s)."""
+    e = rec["bench_error_dambreak"]
+    rows = []
+    for code, pts in e["series"].items():
+        for p in pts:
+            if p.get("lag_H2") is None:
+                continue
+            rows.append([code, "%g" % p["dr"], "%+.3f" % p["lag_H2"], "%+.3f" % p["lag_H4"], f(p["rms"]),
+                         "%.1f %%" % (100.0 * p["fluid_lost"] / p["fluid_start"]) if p.get("fluid_start") else
+                         "%d" % p["fluid_lost"]])
+    if not rows:
+        return "*The benchmark's record has no lags (it ran before they were recorded, or short of 6 s).*" + \
+            source(rec, "bench_error_dambreak")
+    return table(["code", "δr (m)", "H2 lag (s)", "H4 lag (s)", "mean H2/H4 RMS 0–6 s (m)", "fluid lost"], rows) + \
+        source(rec, "bench_error_dambreak")
+
+
 def t_bench_history(rec):
     h = rec["bench_history"]
     by = {}

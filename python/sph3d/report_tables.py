@@ -5,7 +5,8 @@ returns Markdown. sph3d.report puts them between the markers of the pages."""
 import math
 
 from .report_bench import (bench_script, t_bench_error, t_bench_history, t_bench_memory, t_bench_papercase,
-                           t_bench_peer, t_bench_scaling, t_bench_throughput, t_dambreak_integrators)
+                           t_bench_peer, t_bench_scaling, t_bench_throughput, t_dambreak_integrators,
+                           t_dambreak_peer_lag)
 from .report_format import f, pct, source, table, where
 
 
@@ -322,5 +323,5 @@ TABLES = {
     "integrators-quick": bench_script("integrators", "table", "integrators_quick"),
     "bench-throughput": t_bench_throughput,
     "bench-memory": t_bench_memory, "bench-scaling": t_bench_scaling, "bench-papercase": t_bench_papercase,
-    "bench-error": t_bench_error, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
+    "bench-error": t_bench_error, "dambreak-peer-lag": t_dambreak_peer_lag, "bench-history": t_bench_history, "readme-validation": t_readme_validation,
 }
