@@ -319,6 +319,7 @@ TABLES = {
     "cylinder": t_cylinder, "cylinder-walls": t_cylinder_walls,
     "stability": t_stability, "stability-verlet": t_stability_verlet, "bench-peer": t_bench_peer, "dambreak-integrators": t_dambreak_integrators,
     "dambreak-lag": bench_script("dambreak_lag", "table", "dambreak_lag", args=(0.04,)),
+    "dambreak-lag-0275": bench_script("dambreak_lag", "table", "dambreak_lag_0275", args=(0.0275,)),
     "dambreak-impact": bench_script("dambreak_lag", "impact_table", "dambreak_lag", "dambreak_scan", args=(0.04,)),
     "integrators-quick": bench_script("integrators", "table", "integrators_quick"),
     "bench-throughput": t_bench_throughput,
