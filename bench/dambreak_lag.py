@@ -46,6 +46,9 @@ CANDIDATES = {
     "c0 20": ({"c0f": 20.0}, 2),
     "c0 30": ({"c0f": 30.0}, 2),
     "nu 0": ({"nu": 0.0}, 2),
+    # the peer's dissipation (bench dambreak: sph/taitwater returns early): no density diffusion; its alpha
+    "ddiff 0": ({"ddiff": 0.0}, 2),
+    "avisc 0.1": ({"avisc": 0.1}, 2),
     "verlet": ({"integrator": "verlet"}, 2),
     "h 1.5 dr": ({"hdr": 1.5}, 2),
     "h 2 dr": ({"hdr": 2.0}, 2),
