@@ -3,13 +3,16 @@ error->all/one message of src/SPH3D (sources and headers) must share a run of 25
 literal text with the tests (test_errors.py and the others check the message
 in a real lmp run). Exempt, with the reason: the two checks of sph3d_attach
 that refuse a library built against another LAMMPS (they need a second LAMMPS
-build to reach)."""
+build to reach), and sph3d_args.h's message, all of it its caller's words."""
 
 import re
 
 from conftest import ROOT
 
-EXEMPT = ("SPH3D was built against LAMMPS", "SPH3D was built with integer sizes")
+EXEMPT = ("SPH3D was built against LAMMPS", "SPH3D was built with integer sizes",
+          # sph3d_args.h's word_choice: every word of it comes from its caller (style, keyword, words);
+          # each caller's message is tested by its own words (test_errors: "mode must be integral or top")
+          "{}: {} must be {}, got '{}'")
 
 
 def messages():

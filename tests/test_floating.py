@@ -98,8 +98,11 @@ def test_dense_box_rests_on_the_floor(tmp_path):
 
 
 def test_fix_rigid_on_fluid_is_an_error(tmp_path):
-    text = (EXAMPLES / "floating" / "in.floating").read_text().replace(
-        "fix float body rigid ${rstyle} infile ${out}.rigid", "group wet union body fluid\nfix float wet rigid single")
+    block = ('if "${rigid} == small" then "include ${edir}/floating/rigid_small.lmp" &\n'
+             ' else "fix float body rigid ${rstyle} infile ${out}.rigid gravity grav"')
+    text = (EXAMPLES / "floating" / "in.floating").read_text()
+    assert block in text
+    text = text.replace(block, "group wet union body fluid\nfix float wet rigid single gravity grav")
     p = run_lmp(text, tmp_path, vars_={"dr": 0.05, "tend": 0.01, "edir": EXAMPLES}, check=False)
     assert p.returncode != 0
     assert "fix sph3d/euler: fix float (rigid) group wet holds" in p.stdout, p.stdout[-2000:]
