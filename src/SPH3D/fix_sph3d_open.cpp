@@ -297,10 +297,11 @@ void FixSPH3DOpen::initial_integrate(int /*vflag*/)
   // forces, so that a run's setup recomputes the last step's forces from the state they came from (a run
   // split in two is the run straight). A wall beyond the fluid's reach sees particles made and deleted:
   // held at rho0 (no drift).
-  for (int i = 0; i < atom->nlocal; i++)
-    if (!pair->is_fluid(atom->type[i]) && outward(x[i]) > reach) atom->rho[i] = pair->eos_of(atom->type[i]).rho0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit)) {
+      if (!pair->is_fluid(atom->type[i]) && outward(x[i]) > reach) atom->rho[i] = pair->eos_of(atom->type[i]).rho0;
+      continue;
+    }
     atom->rho[i] = rho_buffer;
     if (!inlet) {
       // the normal component kept, the transverse ones dropped: moved on ballistically, a particle with
